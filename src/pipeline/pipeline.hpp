@@ -1,0 +1,29 @@
+#pragma once
+// The geometry pipeline: transform, lighting, user and view-volume clipping in
+// homogeneous coordinates, perspective division and viewport, facing and
+// culling, polygon modes and primitive assembly, then hand-off to the
+// rasterizer. Scratch buffers live in the Pipeline object and are reused.
+#include <memory>
+
+#include "pipeline/plan.hpp"
+#include "pipeline/primitive.hpp"
+#include "pipeline/vertex_batch.hpp"
+#include "raster/rasterizer.hpp"
+
+namespace softgl::pipeline {
+
+class Pipeline {
+ public:
+  // Draws the batch as one primitive of the given type (one glBegin/glEnd).
+  void draw(const VertexPlan& plan, Primitive prim, const VertexBatch& batch,
+            raster::Rasterizer& rast);
+
+ private:
+  struct Impl;
+  struct ImplDeleter {
+    void operator()(Impl*) const;
+  };
+  std::unique_ptr<Impl, ImplDeleter> impl_;
+};
+
+}  // namespace softgl::pipeline

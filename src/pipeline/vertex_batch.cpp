@@ -1,0 +1,15 @@
+#include "pipeline/vertex_batch.hpp"
+
+namespace softgl::pipeline {
+
+void VertexBatch::clear() {
+  position.clear();
+  color.clear();
+  normal.clear();
+  for (auto& t : texcoord) t.clear();
+  edgeFlag.clear();
+  materialIndex.clear();
+  materials.clear();
+}
+
+}  // namespace softgl::pipeline

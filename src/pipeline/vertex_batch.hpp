@@ -1,0 +1,39 @@
+#pragma once
+// Vertices of one glBegin/glEnd (or one array draw) in structure-of-arrays
+// form. The batch is owned by the context and reused: clear() keeps capacity,
+// so steady-state drawing allocates nothing.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace softgl::pipeline {
+
+constexpr int kMaxTextureUnits = 4;
+
+struct Material {
+  glm::vec4 ambient{0.2f, 0.2f, 0.2f, 1.0f};
+  glm::vec4 diffuse{0.8f, 0.8f, 0.8f, 1.0f};
+  glm::vec4 specular{0.0f, 0.0f, 0.0f, 1.0f};
+  glm::vec4 emission{0.0f, 0.0f, 0.0f, 1.0f};
+  float shininess = 0.0f;
+};
+
+struct VertexBatch {
+  std::vector<glm::vec4> position;  // object coordinates
+  std::vector<glm::vec4> color;     // current colour at the vertex
+  std::vector<glm::vec3> normal;    // current normal at the vertex
+  std::array<std::vector<glm::vec4>, kMaxTextureUnits> texcoord;  // stored for the texture issue
+  std::vector<uint8_t> edgeFlag;
+  // glMaterial between Begin and End: materialIndex[i] selects the
+  // front/back material pair in materials (index 0 = the plan's own).
+  std::vector<uint16_t> materialIndex;
+  std::vector<std::array<Material, 2>> materials;
+
+  std::size_t size() const { return position.size(); }
+  void clear();
+};
+
+}  // namespace softgl::pipeline

@@ -1,0 +1,39 @@
+#pragma once
+// The raster half of the validated plan: what the rasterizer and the fragment
+// stages must do for the coming primitives. Built by state::validate() from
+// GL state; the raster layer never sees GL enums. Only enabled stages appear.
+#include <array>
+#include <cstdint>
+
+namespace softgl::raster {
+
+enum class CompareFunc : uint8_t { Never, Less, Equal, LEqual, Greater, NotEqual, GEqual, Always };
+
+struct RectI {
+  int x = 0, y = 0, w = 0, h = 0;
+};
+
+struct FragmentPlan {
+  bool scissorTest = false;
+  RectI scissor;
+  bool depthTest = false;
+  CompareFunc depthFunc = CompareFunc::Less;
+  bool depthWrite = true;  // glDepthMask; only matters when depthTest is on
+  std::array<bool, 4> colorMask{true, true, true, true};
+  // Later issues add: alpha test, stencil, blend, logic op, fog, texture units.
+};
+
+struct PrimitivePlan {
+  bool flatShade = false;  // varyings are taken from the first vertex passed, not interpolated
+  bool perspective = true; // perspective-correct varyings (GL_PERSPECTIVE_CORRECTION_HINT)
+  float pointSize = 1;     // already clamped to the supported range
+  float lineWidth = 1;     // already clamped to the supported range
+  bool lineStipple = false;
+  int lineStippleFactor = 1;     // 1..256
+  uint16_t lineStipplePattern = 0xFFFF;
+  bool polygonStipple = false;
+  std::array<uint32_t, 32> polygonStipplePattern{};  // row y & 31, bit (x & 31), MSB = x 0
+  int varyingCount = 4;          // leading varying slots to interpolate (colour = 4)
+};
+
+}  // namespace softgl::raster

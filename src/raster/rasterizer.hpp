@@ -1,0 +1,57 @@
+#pragma once
+// Primitive rasterization and the per-fragment stages.
+//
+// Rules (DESIGN.md): pixel centres at half-integers; triangle edges evaluated
+// in fixed point with 8 subpixel bits, a top-left tie rule so that a pixel on
+// an edge shared by two triangles is hit exactly once; no pixel outside the
+// triangle's bounding box (intersected with the framebuffer and the scissor).
+#include "raster/framebuffer.hpp"
+#include "raster/plan.hpp"
+#include "raster/vertex.hpp"
+
+namespace softgl::raster {
+
+class Rasterizer {
+ public:
+  // Must be called before drawing whenever the plan or the framebuffer changed.
+  void begin(const PrimitivePlan& prim, const FragmentPlan& frag, Framebuffer& fb);
+
+  // Filled triangle in window coordinates, any winding. depthOffset (from
+  // glPolygonOffset, computed by the pipeline) is added to each fragment's z
+  // before the depth test; the result is clamped to [0,1].
+  void triangle(const Vertex& a, const Vertex& b, const Vertex& c, float depthOffset);
+  // A line segment; the stipple counter continues from the previous segment
+  // until resetLineStipple() (called at each glBegin and per polygon edge).
+  void line(const Vertex& a, const Vertex& b, float depthOffset);
+  void resetLineStipple();
+  void point(const Vertex& p, float depthOffset);
+
+  // Number of fragments that reached the framebuffer write (for tests and,
+  // later, occlusion queries).
+  uint64_t fragmentsWritten() const { return fragmentsWritten_; }
+
+ private:
+  PrimitivePlan prim_;
+  FragmentPlan frag_;
+  Framebuffer* fb_ = nullptr;
+  int stippleCounter_ = 0;
+  uint64_t fragmentsWritten_ = 0;
+  friend struct RasterAccess;  // lets the .cpp split helpers across files
+};
+
+// Whole-buffer operations.
+struct ClearRequest {
+  bool color = false, depth = false, stencil = false, accum = false;
+  std::array<float, 4> colorValue{};
+  double depthValue = 1.0;
+  uint32_t stencilValue = 0;
+  uint32_t stencilWriteMask = 0xFFFFFFFFu;
+  std::array<float, 4> accumValue{};
+  std::array<bool, 4> colorMask{true, true, true, true};
+  bool depthWrite = true;
+  bool scissorTest = false;
+  RectI scissor;
+};
+void clear(Framebuffer& fb, const ClearRequest& req);
+
+}  // namespace softgl::raster

@@ -1,0 +1,31 @@
+#pragma once
+// A vertex as the rasterizer sees it: window coordinates plus the varyings
+// that the fragment stages read. Produced by the pipeline after clipping,
+// perspective division and the viewport transform.
+#include <array>
+#include <cstdint>
+
+namespace softgl::raster {
+
+// Varying slots. Only the slots the fragment plan reads are interpolated.
+enum Varying : int {
+  kColorR = 0,  // primary colour, RGBA, [0,1] after lighting clamp
+  kColorG,
+  kColorB,
+  kColorA,
+  kSecondaryR,  // secondary colour (separate specular), RGB (later issues)
+  kSecondaryG,
+  kSecondaryB,
+  kFog,         // fog coordinate (later issue)
+  kTexCoord0,   // 4 units x (s,t,r,q) (texture issue)
+  kVaryingCount = kTexCoord0 + 4 * 4,
+};
+
+struct Vertex {
+  float x = 0, y = 0;  // window coordinates, pixel centres at half-integers
+  float z = 0;         // window depth in [0,1] (after glDepthRange)
+  float invW = 1;      // 1/w_clip, for perspective-correct interpolation
+  std::array<float, kVaryingCount> v{};
+};
+
+}  // namespace softgl::raster

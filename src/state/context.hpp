@@ -1,0 +1,96 @@
+#pragma once
+// The GL context: every piece of GL state, the error flag, the immediate-mode
+// batch and the objects of the lower layers it drives. One per OSMesa/GLX
+// context; never a global. Semantics are in the per-area files (state/*.cpp),
+// which are free functions over Context.
+#include <cstdint>
+
+#include "pipeline/pipeline.hpp"
+#include "pipeline/plan.hpp"
+#include "pipeline/primitive.hpp"
+#include "pipeline/vertex_batch.hpp"
+#include "raster/framebuffer.hpp"
+#include "raster/plan.hpp"
+#include "raster/rasterizer.hpp"
+#include "state/display_list.hpp"
+#include "state/gl_types.hpp"
+#include "state/state_groups.hpp"
+
+namespace softgl::state {
+
+// What the drawable offers, fixed at context creation.
+struct ContextConfig {
+  int depthBits = 24;    // 0, 16, 24 or 32
+  int stencilBits = 8;   // 0 or 8
+  int accumBits = 0;     // per channel; 0 = none
+  bool doubleBuffer = false;
+};
+
+// Dirty bits: a state change marks what the next validate() must rebuild.
+enum Dirty : uint32_t {
+  kDirtyTransform = 1u << 0,  // matrices, normalize/rescale, clip planes
+  kDirtyLighting = 1u << 1,
+  kDirtyPrimitive = 1u << 2,  // shade model, cull, polygon mode/offset, point/line
+  kDirtyViewport = 1u << 3,
+  kDirtyFragment = 1u << 4,   // scissor, depth, masks
+  kDirtyFramebuffer = 1u << 5,
+  kDirtyAll = 0xFFFFFFFFu,
+};
+
+class Context {
+ public:
+  explicit Context(const ContextConfig& config);
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  // --- errors -------------------------------------------------------------
+  // GL keeps the first error until glGetError reads it.
+  void setError(GLenum e) {
+    if (error == GL_NO_ERROR) error = e;
+  }
+  GLenum error = GL_NO_ERROR;
+
+  // --- state groups --------------------------------------------------------
+  ContextConfig config;
+  TransformState transform;
+  ViewportState viewport;
+  CurrentState current;
+  LightingState lighting;
+  PointState point;
+  LineState line;
+  PolygonState polygon;
+  ScissorState scissor;
+  DepthState depth;
+  StencilState stencil;
+  ColorBufferState colorBuffer;
+  AccumState accum;
+  HintState hints;
+  ArrayState arrays;
+  PixelStoreState pixelStore;
+  ListState lists;
+
+  // --- Begin/End ------------------------------------------------------------
+  bool insideBeginEnd = false;
+  pipeline::Primitive primitive = pipeline::Primitive::Points;
+  pipeline::VertexBatch batch;
+
+  // --- drawing ---------------------------------------------------------------
+  // The drawable, set by the platform layer at MakeCurrent. May be null.
+  raster::Framebuffer* framebuffer = nullptr;
+  bool viewportInitialized = false;  // first MakeCurrent sets viewport/scissor
+  uint32_t dirty = kDirtyAll;
+  pipeline::VertexPlan vertexPlan;     // valid after validate()
+  raster::PrimitivePlan primitivePlan;
+  raster::FragmentPlan fragmentPlan;
+  pipeline::Pipeline pipeline;
+  raster::Rasterizer rasterizer;
+};
+
+// Rebuilds the plans from the dirty state; called before any drawing.
+void validate(Context& ctx);
+
+// The calling thread's current context (null if none).
+Context* currentContext();
+void setCurrentContext(Context* ctx);
+
+}  // namespace softgl::state

@@ -1,0 +1,15 @@
+#include "state/context.hpp"
+
+namespace softgl::state {
+
+namespace {
+// initial-exec: one TLS slot in the static block, no __tls_get_addr per call.
+thread_local Context* tCurrent __attribute__((tls_model("initial-exec"))) = nullptr;
+}  // namespace
+
+Context* currentContext() { return tCurrent; }
+void setCurrentContext(Context* ctx) { tCurrent = ctx; }
+
+Context::Context(const ContextConfig& cfg) : config(cfg) {}
+
+}  // namespace softgl::state

@@ -1,0 +1,30 @@
+#pragma once
+// Display lists: a list is a sequence of recorded commands. Each command is a
+// closure over copies of its arguments (pointers are dereferenced at record
+// time, as GL requires), executed against the context when the list is called.
+#include <functional>
+#include <unordered_map>
+#include <vector>
+
+#include "state/gl_types.hpp"
+
+namespace softgl::state {
+
+class Context;
+using ListCommand = std::function<void(Context&)>;
+
+struct DisplayList {
+  std::vector<ListCommand> commands;
+};
+
+struct ListState {
+  std::unordered_map<GLuint, DisplayList> lists;  // defined lists (possibly empty)
+  bool compiling = false;
+  GLenum compileMode = GL_COMPILE;  // GL_COMPILE or GL_COMPILE_AND_EXECUTE
+  GLuint compilingName = 0;
+  DisplayList pending;  // list under construction; replaces the old one at glEndList
+  GLuint base = 0;      // glListBase
+  int callDepth = 0;    // nesting of glCallList, limited to kMaxListNesting
+};
+
+}  // namespace softgl::state

@@ -1,0 +1,13 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB SOFTGL_UNIT_SOURCES CONFIGURE_DEPENDS unit/*.cpp)
+add_executable(softgl_unit_tests ${SOFTGL_UNIT_SOURCES})
+target_compile_options(softgl_unit_tests PRIVATE ${SOFTGL_WARNINGS})
+target_link_libraries(softgl_unit_tests PRIVATE
+  softgl_impl GTest::gtest GTest::gtest_main)
+gtest_discover_tests(softgl_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/conformance/CMakeLists.txt)
+  add_subdirectory(conformance)
+endif()

@@ -3,6 +3,7 @@
 // closure over copies of its arguments (pointers are dereferenced at record
 // time, as GL requires), executed against the context when the list is called.
 #include <functional>
+#include <memory>
 #include <unordered_map>
 #include <vector>
 
@@ -18,7 +19,10 @@ struct DisplayList {
 };
 
 struct ListState {
-  std::unordered_map<GLuint, DisplayList> lists;  // defined lists (possibly empty)
+  // Defined lists (possibly empty), shared between contexts created with a
+  // share context (OSMesaCreateContextExt's sharelist, GLX share lists).
+  std::shared_ptr<std::unordered_map<GLuint, DisplayList>> lists =
+      std::make_shared<std::unordered_map<GLuint, DisplayList>>();
   bool compiling = false;
   GLenum compileMode = GL_COMPILE;  // GL_COMPILE or GL_COMPILE_AND_EXECUTE
   GLuint compilingName = 0;

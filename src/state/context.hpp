@@ -89,6 +89,11 @@ class Context {
 // Rebuilds the plans from the dirty state; called before any drawing.
 void validate(Context& ctx);
 
+// The platform layer's MakeCurrent: binds the drawable (may be null) and marks
+// the framebuffer dirty. The first non-null bind sets the viewport and the
+// scissor box to the drawable's size, as GL specifies for a new context.
+void bindFramebuffer(Context& ctx, raster::Framebuffer* fb);
+
 // The calling thread's current context (null if none).
 Context* currentContext();
 void setCurrentContext(Context* ctx);

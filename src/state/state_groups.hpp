@@ -21,6 +21,13 @@ constexpr int kMaxTextureStackDepth = 10;     // as Mesa, spec minimum 2
 constexpr int kMaxListNesting = 64;
 constexpr int kMaxViewportDim = 16384;        // GL_MAX_VIEWPORT_DIMS
 constexpr int kMaxAttribStackDepth = 16;
+// Supported point sizes and line widths (GL_POINT_SIZE_RANGE,
+// GL_LINE_WIDTH_RANGE, *_GRANULARITY; aliased and smooth alike). Sizes are
+// clamped to these at validate().
+constexpr float kMinPointSize = 1.0f, kMaxPointSize = 64.0f;
+constexpr float kMinLineWidth = 1.0f, kMaxLineWidth = 64.0f;
+constexpr float kPointSizeGranularity = 0.125f;  // sizes are not quantized; report a fine step
+constexpr float kLineWidthGranularity = 0.125f;
 
 // Matrices are kept in double: glLoadMatrixd and long chains of glRotate keep
 // their precision; the plan converts to what the fast path uses.

@@ -1,0 +1,34 @@
+#pragma once
+// The glEnable/glDisable capability table (GL 1.5 §2.x-4.x, table 6.x "enable"
+// columns). One table serves glEnable, glDisable, glIsEnabled and
+// glPush/PopAttrib(GL_ENABLE_BIT), so they can never disagree.
+//
+// Capabilities that are accepted but only stored for now (their stage is not
+// rasterized yet): GL_DITHER, GL_POINT_SMOOTH, GL_LINE_SMOOTH,
+// GL_POLYGON_SMOOTH, GL_STENCIL_TEST. Capabilities of later issues (blend,
+// alpha test, fog, texturing, evaluators, ...) are not in the table yet and are
+// GL_INVALID_ENUM.
+#include <cstdint>
+#include <optional>
+
+#include "state/context.hpp"
+
+namespace softgl::state {
+
+struct EnableSlot {
+  bool* flag = nullptr;  // the state variable the capability toggles
+  uint32_t dirty = 0;    // what validate() must rebuild when it changes
+};
+
+// The slot of `cap`, or nullopt if glEnable does not accept it (the caller
+// raises GL_INVALID_ENUM). Client-state arrays are not here (glEnableClientState).
+std::optional<EnableSlot> enableSlot(Context& ctx, GLenum cap);
+
+// glIsEnabled's answer for the server-side capabilities; nullopt if unknown.
+std::optional<bool> isEnabled(Context& ctx, GLenum cap);
+
+// glEnable / glDisable with their errors (INVALID_ENUM, INVALID_OPERATION
+// inside Begin/End).
+void setEnabled(Context& ctx, GLenum cap, bool value);
+
+}  // namespace softgl::state

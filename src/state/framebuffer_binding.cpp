@@ -1,0 +1,21 @@
+#include <algorithm>
+
+#include "state/context.hpp"
+
+namespace softgl::state {
+
+void bindFramebuffer(Context& ctx, raster::Framebuffer* fb) {
+  ctx.framebuffer = fb;
+  ctx.dirty |= kDirtyFramebuffer;
+  if (!fb || ctx.viewportInitialized) return;
+  ctx.viewportInitialized = true;
+  ctx.viewport.x = ctx.viewport.y = 0;
+  ctx.viewport.width = std::min(fb->width(), kMaxViewportDim);
+  ctx.viewport.height = std::min(fb->height(), kMaxViewportDim);
+  ctx.scissor.x = ctx.scissor.y = 0;
+  ctx.scissor.width = fb->width();
+  ctx.scissor.height = fb->height();
+  ctx.dirty |= kDirtyViewport | kDirtyFragment | kDirtyTransform;
+}
+
+}  // namespace softgl::state

@@ -11,10 +11,10 @@ namespace softgl::raster {
 enum class ColorFormat : uint8_t { RGBA8, BGRA8, ARGB8, RGB8, BGR8, RGB565, RGBA32F };
 
 struct ColorBuffer {
-  void* base = nullptr;    // first byte of row 0 as the user's memory lays it out
+  void* base = nullptr;  // first byte of row 0 as the user's memory lays it out
   int width = 0, height = 0;
   std::ptrdiff_t rowBytes = 0;  // stride between stored rows
-  bool yUp = true;         // true: stored row 0 is window row 0 (GL's bottom row)
+  bool yUp = true;              // true: stored row 0 is window row 0 (GL's bottom row)
   ColorFormat format = ColorFormat::RGBA8;
   bool clampFloat = true;  // OSMesaColorClamp for RGBA32F buffers
 

@@ -24,16 +24,16 @@ struct FragmentPlan {
 };
 
 struct PrimitivePlan {
-  bool flatShade = false;  // varyings are taken from the first vertex passed, not interpolated
-  bool perspective = true; // perspective-correct varyings (GL_PERSPECTIVE_CORRECTION_HINT)
-  float pointSize = 1;     // already clamped to the supported range
-  float lineWidth = 1;     // already clamped to the supported range
+  bool flatShade = false;   // varyings are taken from the first vertex passed, not interpolated
+  bool perspective = true;  // perspective-correct varyings (GL_PERSPECTIVE_CORRECTION_HINT)
+  float pointSize = 1;      // already clamped to the supported range
+  float lineWidth = 1;      // already clamped to the supported range
   bool lineStipple = false;
-  int lineStippleFactor = 1;     // 1..256
+  int lineStippleFactor = 1;  // 1..256
   uint16_t lineStipplePattern = 0xFFFF;
   bool polygonStipple = false;
   std::array<uint32_t, 32> polygonStipplePattern{};  // row y & 31, bit (x & 31), MSB = x 0
-  int varyingCount = 4;          // leading varying slots to interpolate (colour = 4)
+  int varyingCount = 4;  // leading varying slots to interpolate (colour = 4)
 };
 
 }  // namespace softgl::raster

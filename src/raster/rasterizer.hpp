@@ -7,6 +7,7 @@
 // triangle's bounding box (intersected with the framebuffer and the scissor).
 #include "raster/framebuffer.hpp"
 #include "raster/plan.hpp"
+#include "raster/span.hpp"
 #include "raster/vertex.hpp"
 
 namespace softgl::raster {
@@ -37,6 +38,17 @@ class Rasterizer {
   int stippleCounter_ = 0;
   uint64_t fragmentsWritten_ = 0;
   friend struct RasterAccess;  // lets the .cpp split helpers across files
+
+  // Chosen in begin(): the stage chains for polygons and for lines/points
+  // (no polygon stipple), what they read, and where fragments may land.
+  FragmentContext fctx_;
+  FragmentChain polygonChain_, otherChain_;
+  RectI clip_;             // framebuffer ∩ scissor box; primitives emit only inside it
+  bool needZ_ = false;     // a depth stage reads Span::z
+  int varyings_ = 4;       // varying slots filled per fragment (at least the colour)
+  uint32_t depthMax_ = 0;  // largest depth buffer value
+  Span span_;              // reused for every span: nothing is allocated per draw
+  void runSpan(const FragmentChain& chain);
 };
 
 // Whole-buffer operations.

@@ -16,8 +16,8 @@ enum Varying : int {
   kSecondaryR,  // secondary colour (separate specular), RGB (later issues)
   kSecondaryG,
   kSecondaryB,
-  kFog,         // fog coordinate (later issue)
-  kTexCoord0,   // 4 units x (s,t,r,q) (texture issue)
+  kFog,        // fog coordinate (later issue)
+  kTexCoord0,  // 4 units x (s,t,r,q) (texture issue)
   kVaryingCount = kTexCoord0 + 4 * 4,
 };
 

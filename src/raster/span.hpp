@@ -1,0 +1,43 @@
+#pragma once
+// A horizontal run of fragments on one window row: the unit the fragment
+// stages work on. Primitives fill spans (coverage, z, varyings), then the
+// plan's stage chain runs over them. Structure of arrays so stage loops
+// vectorize.
+#include <array>
+#include <cstdint>
+
+#include "raster/framebuffer.hpp"
+#include "raster/vertex.hpp"
+
+namespace softgl::raster {
+
+struct Span {
+  static constexpr int kMax = 128;
+  int x = 0, y = 0;                // window coordinates of fragment 0
+  int count = 0;                   // fragments x .. x+count-1, count <= kMax
+  alignas(32) uint8_t live[kMax];  // 1 while the fragment survives the stages
+  alignas(32) uint32_t z[kMax];    // depth, quantized to the depth buffer's bits
+  alignas(32) float w[kMax];       // scratch: 1/q for perspective division
+  alignas(32) float var[kVaryingCount][kMax];
+};
+
+// What the span stages read; copied from the plan in Rasterizer::begin().
+struct FragmentContext {
+  Framebuffer* fb = nullptr;
+  std::array<uint32_t, 32> polygonStipple{};
+  uint64_t written = 0;  // fragments that reached the colour write
+};
+
+using SpanStage = void (*)(FragmentContext&, Span&);
+
+// The fragment stages of one plan, in GL order. Built once per begin().
+struct FragmentChain {
+  std::array<SpanStage, 8> stages{};
+  int count = 0;
+  void add(SpanStage s) { stages[static_cast<std::size_t>(count++)] = s; }
+  void run(FragmentContext& ctx, Span& span) const {
+    for (int i = 0; i < count; ++i) stages[static_cast<std::size_t>(i)](ctx, span);
+  }
+};
+
+}  // namespace softgl::raster

@@ -1,0 +1,110 @@
+// Filled triangles: fixed-point coverage (triangle_setup), attribute planes,
+// spans of at most Span::kMax fragments through the polygon stage chain.
+#include <cmath>
+#include <cstring>
+
+#include "raster/framebuffer_access.hpp"
+#include "raster/rasterizer.hpp"
+#include "raster/triangle_setup.hpp"
+
+namespace softgl::raster {
+namespace {
+
+// f(x, y) = f0 + dx * (x - x0) + dy * (y - y0), in double for the setup.
+struct Plane {
+  double f0 = 0, dx = 0, dy = 0;
+  double at(double ox, double oy) const { return f0 + dx * ox + dy * oy; }
+};
+
+struct PlaneSolver {
+  double e1x, e1y, e2x, e2y, invDet;
+  Plane solve(double f0, double f1, double f2) const {
+    const double d1 = f1 - f0, d2 = f2 - f0;
+    return {f0, (d1 * e2y - d2 * e1y) * invDet, (d2 * e1x - d1 * e2x) * invDet};
+  }
+};
+
+bool finiteVertex(const Vertex& v) {
+  return std::isfinite(v.z) && std::isfinite(v.invW);
+}
+
+}  // namespace
+
+void Rasterizer::triangle(const Vertex& a, const Vertex& b, const Vertex& c, float depthOffset) {
+  if (fb_ == nullptr || clip_.w <= 0 || clip_.h <= 0) return;
+  if (!finiteVertex(a) || !finiteVertex(b) || !finiteVertex(c) || !std::isfinite(depthOffset))
+    return;
+  TriangleCoverage cov;
+  if (!cov.setup(a, b, c, clip_)) return;
+  const Vertex& v0 = a;
+  const Vertex& v1 = cov.swapped ? c : b;
+  const Vertex& v2 = cov.swapped ? b : c;
+
+  constexpr double kUnit = 1.0 / kSubpixelOne;
+  const double x0 = static_cast<double>(cov.X[0]) * kUnit,
+               y0 = static_cast<double>(cov.Y[0]) * kUnit;
+  PlaneSolver ps{};
+  ps.e1x = static_cast<double>(cov.X[1] - cov.X[0]) * kUnit;
+  ps.e1y = static_cast<double>(cov.Y[1] - cov.Y[0]) * kUnit;
+  ps.e2x = static_cast<double>(cov.X[2] - cov.X[0]) * kUnit;
+  ps.e2y = static_cast<double>(cov.Y[2] - cov.Y[0]) * kUnit;
+  ps.invDet = 1.0 / (ps.e1x * ps.e2y - ps.e2x * ps.e1y);
+
+  // z is linear in window space (GL 1.5 §3.5.1), the offset added per fragment.
+  const Plane zp = ps.solve(v0.z, v1.z, v2.z);
+  const int nv = varyings_;
+  const bool flat = prim_.flatShade;
+  const bool persp = prim_.perspective && !flat;
+  Plane vp[kVaryingCount];
+  Plane qp;
+  if (!flat) {
+    if (persp) {
+      qp = ps.solve(v0.invW, v1.invW, v2.invW);
+      for (int k = 0; k < nv; ++k)
+        vp[k] = ps.solve(double{v0.v[k]} * double{v0.invW}, double{v1.v[k]} * double{v1.invW},
+                         double{v2.v[k]} * double{v2.invW});
+    } else {
+      for (int k = 0; k < nv; ++k) vp[k] = ps.solve(v0.v[k], v1.v[k], v2.v[k]);
+    }
+  }
+
+  Span& s = span_;
+  const FragmentChain& chain = polygonChain_;
+  for (int y = cov.yMin; y <= cov.yMax; ++y) {
+    int xl = 0, xr = 0;
+    if (!cov.row(y, xl, xr)) continue;
+    const double oy = y + 0.5 - y0;
+    for (int xs = xl; xs <= xr; xs += Span::kMax) {
+      const int n = std::min(Span::kMax, xr - xs + 1);
+      const double ox = xs + 0.5 - x0;
+      s.x = xs;
+      s.y = y;
+      s.count = n;
+      std::memset(s.live, 1, static_cast<std::size_t>(n));
+      if (needZ_) {
+        const double zs = zp.at(ox, oy) + double{depthOffset};
+        for (int i = 0; i < n; ++i) s.z[i] = quantizeDepth(zs + i * zp.dx, depthMax_);
+      }
+      if (flat) {
+        for (int k = 0; k < nv; ++k) std::fill_n(s.var[k], n, a.v[k]);
+      } else if (persp) {
+        const auto qs = static_cast<float>(qp.at(ox, oy)), dq = static_cast<float>(qp.dx);
+        for (int i = 0; i < n; ++i) s.w[i] = 1.0f / (qs + static_cast<float>(i) * dq);
+        for (int k = 0; k < nv; ++k) {
+          const auto fs = static_cast<float>(vp[k].at(ox, oy)), df = static_cast<float>(vp[k].dx);
+          float* out = s.var[k];
+          for (int i = 0; i < n; ++i) out[i] = (fs + static_cast<float>(i) * df) * s.w[i];
+        }
+      } else {
+        for (int k = 0; k < nv; ++k) {
+          const auto fs = static_cast<float>(vp[k].at(ox, oy)), df = static_cast<float>(vp[k].dx);
+          float* out = s.var[k];
+          for (int i = 0; i < n; ++i) out[i] = fs + static_cast<float>(i) * df;
+        }
+      }
+      runSpan(chain);
+    }
+  }
+}
+
+}  // namespace softgl::raster

@@ -7,9 +7,16 @@ namespace {
 thread_local Context* tCurrent __attribute__((tls_model("initial-exec"))) = nullptr;
 }  // namespace
 
-Context* currentContext() { return tCurrent; }
-void setCurrentContext(Context* ctx) { tCurrent = ctx; }
+Context* currentContext() {
+  return tCurrent;
+}
+void setCurrentContext(Context* ctx) {
+  tCurrent = ctx;
+}
 
-Context::Context(const ContextConfig& cfg) : config(cfg) {}
+Context::Context(const ContextConfig& cfg) : config(cfg) {
+  // GL 1.5 §4.2.1: the initial draw and read buffer is BACK when there is one.
+  if (cfg.doubleBuffer) colorBuffer.drawBuffer = colorBuffer.readBuffer = GL_BACK;
+}
 
 }  // namespace softgl::state

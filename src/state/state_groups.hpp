@@ -19,7 +19,7 @@ constexpr int kMaxModelviewStackDepth = 32;   // as Mesa, spec minimum 32
 constexpr int kMaxProjectionStackDepth = 32;  // as Mesa, spec minimum 2
 constexpr int kMaxTextureStackDepth = 10;     // as Mesa, spec minimum 2
 constexpr int kMaxListNesting = 64;
-constexpr int kMaxViewportDim = 16384;        // GL_MAX_VIEWPORT_DIMS
+constexpr int kMaxViewportDim = 16384;  // GL_MAX_VIEWPORT_DIMS
 constexpr int kMaxAttribStackDepth = 16;
 // Supported point sizes and line widths (GL_POINT_SIZE_RANGE,
 // GL_LINE_WIDTH_RANGE, *_GRANULARITY; aliased and smooth alike). Sizes are
@@ -51,6 +51,7 @@ struct TransformState {
   std::array<bool, kMaxClipPlanes> clipPlaneEnabled{};
   bool normalize = false;
   bool rescaleNormal = false;
+  int activeTexture = 0;  // glActiveTexture unit: selects the GL_TEXTURE matrix stack
 };
 
 struct ViewportState {
@@ -63,8 +64,8 @@ struct CurrentState {
   glm::vec4 secondaryColor{0, 0, 0, 1};
   float index = 1;
   glm::vec3 normal{0, 0, 1};
-  std::array<glm::vec4, kMaxTextureUnits> texcoord{
-      glm::vec4{0, 0, 0, 1}, glm::vec4{0, 0, 0, 1}, glm::vec4{0, 0, 0, 1}, glm::vec4{0, 0, 0, 1}};
+  std::array<glm::vec4, kMaxTextureUnits> texcoord{glm::vec4{0, 0, 0, 1}, glm::vec4{0, 0, 0, 1},
+                                                   glm::vec4{0, 0, 0, 1}, glm::vec4{0, 0, 0, 1}};
   bool edgeFlag = true;
   float fogCoord = 0;
 };
@@ -93,6 +94,9 @@ struct LightingState {
   bool twoSide = false;
   GLenum colorControl = GL_SINGLE_COLOR;
   std::array<pipeline::Material, 2> material{};  // [0] front, [1] back
+  // GL_COLOR_INDEXES (ambient, diffuse, specular) per face: stored for
+  // glGetMaterial only, our contexts are RGBA.
+  std::array<std::array<float, 3>, 2> colorIndexes{{{0, 1, 1}, {0, 1, 1}}};
   bool colorMaterialEnabled = false;
   GLenum colorMaterialFace = GL_FRONT_AND_BACK;
   GLenum colorMaterialMode = GL_AMBIENT_AND_DIFFUSE;
@@ -172,6 +176,8 @@ struct HintState {
   GLenum lineSmooth = GL_DONT_CARE;
   GLenum polygonSmooth = GL_DONT_CARE;
   GLenum fog = GL_DONT_CARE;
+  GLenum textureCompression = GL_DONT_CARE;  // GL 1.3
+  GLenum generateMipmap = GL_DONT_CARE;      // GL 1.4
 };
 
 struct ArrayPointer {

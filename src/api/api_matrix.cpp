@@ -1,0 +1,104 @@
+// Transformation entry points (GL 1.5 §2.11-2.12): matrices, viewport,
+// depth range, clip planes.
+#include <algorithm>
+
+#include "api/dispatch.hpp"
+#include "state/clip_planes.hpp"
+#include "state/matrices.hpp"
+#include "state/viewport.hpp"
+
+using namespace softgl;
+
+namespace {
+
+template <typename T>
+state::Matrix16 copyMatrix(const T* m) {
+  state::Matrix16 out{};
+  std::copy(m, m + 16, out.begin());
+  return out;
+}
+
+}  // namespace
+
+extern "C" {
+
+GLAPI void GLAPIENTRY glMatrixMode(GLenum mode) {
+  api::listed<state::matrixMode>(mode);
+}
+GLAPI void GLAPIENTRY glActiveTexture(GLenum texture) {
+  api::listed<state::activeTexture>(texture);
+}
+GLAPI void GLAPIENTRY glLoadIdentity(void) {
+  api::listed<state::loadIdentity>();
+}
+GLAPI void GLAPIENTRY glLoadMatrixf(const GLfloat* m) {
+  api::listed<state::loadMatrix>(copyMatrix(m));
+}
+GLAPI void GLAPIENTRY glLoadMatrixd(const GLdouble* m) {
+  api::listed<state::loadMatrix>(copyMatrix(m));
+}
+GLAPI void GLAPIENTRY glMultMatrixf(const GLfloat* m) {
+  api::listed<state::multMatrix>(copyMatrix(m));
+}
+GLAPI void GLAPIENTRY glMultMatrixd(const GLdouble* m) {
+  api::listed<state::multMatrix>(copyMatrix(m));
+}
+GLAPI void GLAPIENTRY glLoadTransposeMatrixf(const GLfloat* m) {
+  api::listed<state::loadTransposeMatrix>(copyMatrix(m));
+}
+GLAPI void GLAPIENTRY glLoadTransposeMatrixd(const GLdouble* m) {
+  api::listed<state::loadTransposeMatrix>(copyMatrix(m));
+}
+GLAPI void GLAPIENTRY glMultTransposeMatrixf(const GLfloat* m) {
+  api::listed<state::multTransposeMatrix>(copyMatrix(m));
+}
+GLAPI void GLAPIENTRY glMultTransposeMatrixd(const GLdouble* m) {
+  api::listed<state::multTransposeMatrix>(copyMatrix(m));
+}
+GLAPI void GLAPIENTRY glPushMatrix(void) {
+  api::listed<state::pushMatrix>();
+}
+GLAPI void GLAPIENTRY glPopMatrix(void) {
+  api::listed<state::popMatrix>();
+}
+
+GLAPI void GLAPIENTRY glTranslated(GLdouble x, GLdouble y, GLdouble z) {
+  api::listed<state::translate>(x, y, z);
+}
+GLAPI void GLAPIENTRY glTranslatef(GLfloat x, GLfloat y, GLfloat z) {
+  api::listed<state::translate>(double{x}, double{y}, double{z});
+}
+GLAPI void GLAPIENTRY glRotated(GLdouble a, GLdouble x, GLdouble y, GLdouble z) {
+  api::listed<state::rotate>(a, x, y, z);
+}
+GLAPI void GLAPIENTRY glRotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) {
+  api::listed<state::rotate>(double{a}, double{x}, double{y}, double{z});
+}
+GLAPI void GLAPIENTRY glScaled(GLdouble x, GLdouble y, GLdouble z) {
+  api::listed<state::scale>(x, y, z);
+}
+GLAPI void GLAPIENTRY glScalef(GLfloat x, GLfloat y, GLfloat z) {
+  api::listed<state::scale>(double{x}, double{y}, double{z});
+}
+GLAPI void GLAPIENTRY glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n,
+                                GLdouble f) {
+  api::listed<state::frustum>(l, r, b, t, n, f);
+}
+GLAPI void GLAPIENTRY glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n,
+                              GLdouble f) {
+  api::listed<state::ortho>(l, r, b, t, n, f);
+}
+
+GLAPI void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsizei height) {
+  api::listed<state::viewport>(x, y, width, height);
+}
+GLAPI void GLAPIENTRY glDepthRange(GLdouble zNear, GLdouble zFar) {
+  api::listed<state::depthRange>(zNear, zFar);
+}
+
+GLAPI void GLAPIENTRY glClipPlane(GLenum plane, const GLdouble* equation) {
+  api::listed<state::clipPlane>(
+      plane, std::array<double, 4>{equation[0], equation[1], equation[2], equation[3]});
+}
+
+}  // extern "C"

@@ -1,0 +1,71 @@
+#include "state/enables.hpp"
+
+#include "state/gl_checks.hpp"
+#include "state/lighting.hpp"
+
+namespace softgl::state {
+
+std::optional<EnableSlot> enableSlot(Context& ctx, GLenum cap) {
+  if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + static_cast<GLenum>(kMaxLights))
+    return EnableSlot{&ctx.lighting.lights[cap - GL_LIGHT0].enabled, kDirtyLighting};
+  if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + static_cast<GLenum>(kMaxClipPlanes))
+    return EnableSlot{&ctx.transform.clipPlaneEnabled[cap - GL_CLIP_PLANE0], kDirtyTransform};
+  switch (cap) {
+    case GL_LIGHTING:
+      return EnableSlot{&ctx.lighting.enabled, kDirtyLighting};
+    case GL_COLOR_MATERIAL:
+      return EnableSlot{&ctx.lighting.colorMaterialEnabled, kDirtyLighting};
+    case GL_NORMALIZE:
+      return EnableSlot{&ctx.transform.normalize, kDirtyTransform};
+    case GL_RESCALE_NORMAL:
+      return EnableSlot{&ctx.transform.rescaleNormal, kDirtyTransform};
+    case GL_CULL_FACE:
+      return EnableSlot{&ctx.polygon.cullEnabled, kDirtyPrimitive};
+    case GL_POLYGON_OFFSET_FILL:
+      return EnableSlot{&ctx.polygon.offsetFill, kDirtyPrimitive};
+    case GL_POLYGON_OFFSET_LINE:
+      return EnableSlot{&ctx.polygon.offsetLine, kDirtyPrimitive};
+    case GL_POLYGON_OFFSET_POINT:
+      return EnableSlot{&ctx.polygon.offsetPoint, kDirtyPrimitive};
+    case GL_LINE_STIPPLE:
+      return EnableSlot{&ctx.line.stippleEnabled, kDirtyPrimitive};
+    case GL_POLYGON_STIPPLE:
+      return EnableSlot{&ctx.polygon.stippleEnabled, kDirtyPrimitive};
+    case GL_DEPTH_TEST:
+      return EnableSlot{&ctx.depth.test, kDirtyFragment};
+    case GL_SCISSOR_TEST:
+      return EnableSlot{&ctx.scissor.enabled, kDirtyFragment};
+    // Stored only: no stage reads these yet (see enables.hpp).
+    case GL_STENCIL_TEST:
+      return EnableSlot{&ctx.stencil.test, kDirtyFragment};
+    case GL_DITHER:
+      return EnableSlot{&ctx.colorBuffer.dither, kDirtyFragment};
+    case GL_POINT_SMOOTH:
+      return EnableSlot{&ctx.point.smooth, kDirtyPrimitive};
+    case GL_LINE_SMOOTH:
+      return EnableSlot{&ctx.line.smooth, kDirtyPrimitive};
+    case GL_POLYGON_SMOOTH:
+      return EnableSlot{&ctx.polygon.smooth, kDirtyPrimitive};
+    default:
+      return std::nullopt;
+  }
+}
+
+std::optional<bool> isEnabled(Context& ctx, GLenum cap) {
+  const std::optional<EnableSlot> slot = enableSlot(ctx, cap);
+  if (!slot) return std::nullopt;
+  return *slot->flag;
+}
+
+void setEnabled(Context& ctx, GLenum cap, bool value) {
+  if (rejectInsideBeginEnd(ctx)) return;
+  const std::optional<EnableSlot> slot = enableSlot(ctx, cap);
+  if (!slot) return ctx.setError(GL_INVALID_ENUM);
+  if (*slot->flag == value) return;
+  *slot->flag = value;
+  ctx.dirty |= slot->dirty;
+  // Enabling colour material copies the current colour at once (§2.14.3).
+  if (cap == GL_COLOR_MATERIAL && value) applyColorMaterial(ctx);
+}
+
+}  // namespace softgl::state

@@ -1,0 +1,78 @@
+#include "state/vertex_input.hpp"
+
+#include "state/gl_checks.hpp"
+#include "state/lighting.hpp"
+
+namespace softgl::state {
+
+void begin(Context& ctx, GLenum mode) {
+  if (mode > GL_POLYGON) return ctx.setError(GL_INVALID_ENUM);  // GL_POINTS == 0
+  if (rejectInsideBeginEnd(ctx)) return;
+  ctx.insideBeginEnd = true;
+  ctx.primitive = static_cast<pipeline::Primitive>(mode);
+  ctx.batch.clear();
+}
+
+void end(Context& ctx) {
+  if (!ctx.insideBeginEnd) return ctx.setError(GL_INVALID_OPERATION);
+  ctx.insideBeginEnd = false;
+  if (ctx.framebuffer && ctx.batch.size() > 0) {
+    validate(ctx);
+    ctx.pipeline.draw(ctx.vertexPlan, ctx.primitive, ctx.batch, ctx.rasterizer);
+  }
+  ctx.batch.clear();
+}
+
+void vertex(Context& ctx, float x, float y, float z, float w) {
+  // Outside Begin/End the effect is undefined (GL 1.5 §2.6.3): nothing happens.
+  if (!ctx.insideBeginEnd) return;
+  pipeline::VertexBatch& b = ctx.batch;
+  const CurrentState& cur = ctx.current;
+  b.position.emplace_back(x, y, z, w);
+  b.color.push_back(cur.color);
+  b.normal.push_back(cur.normal);
+  for (size_t u = 0; u < b.texcoord.size(); ++u) b.texcoord[u].push_back(cur.texcoord[u]);
+  b.edgeFlag.push_back(cur.edgeFlag ? 1 : 0);
+  if (!b.materials.empty())
+    b.materialIndex.push_back(static_cast<uint16_t>(b.materials.size() - 1));
+}
+
+void color(Context& ctx, float r, float g, float b, float a) {
+  ctx.current.color = {r, g, b, a};
+  if (ctx.lighting.colorMaterialEnabled) applyColorMaterial(ctx);
+}
+
+void normal(Context& ctx, float x, float y, float z) {
+  ctx.current.normal = {x, y, z};
+}
+
+void texCoord(Context& ctx, int unit, float s, float t, float r, float q) {
+  if (unit < 0 || unit >= kMaxTextureUnits) return ctx.setError(GL_INVALID_ENUM);
+  ctx.current.texcoord[static_cast<size_t>(unit)] = {s, t, r, q};
+}
+
+void multiTexCoord(Context& ctx, GLenum target, float s, float t, float r, float q) {
+  if (target < GL_TEXTURE0) return ctx.setError(GL_INVALID_ENUM);
+  texCoord(ctx, static_cast<int>(target - GL_TEXTURE0), s, t, r, q);
+}
+
+void edgeFlag(Context& ctx, bool flag) {
+  ctx.current.edgeFlag = flag;
+}
+
+void index(Context& ctx, float c) {
+  ctx.current.index = c;
+}
+
+// GL 1.5 §2.10: Begin(POLYGON) with the four corners counter-clockwise from (x1,y1).
+void rect(Context& ctx, float x1, float y1, float x2, float y2) {
+  if (rejectInsideBeginEnd(ctx)) return;
+  begin(ctx, GL_POLYGON);
+  vertex(ctx, x1, y1, 0, 1);
+  vertex(ctx, x2, y1, 0, 1);
+  vertex(ctx, x2, y2, 0, 1);
+  vertex(ctx, x1, y2, 0, 1);
+  end(ctx);
+}
+
+}  // namespace softgl::state

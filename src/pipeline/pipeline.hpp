@@ -7,6 +7,7 @@
 
 #include "pipeline/plan.hpp"
 #include "pipeline/primitive.hpp"
+#include "pipeline/primitive_sink.hpp"
 #include "pipeline/vertex_batch.hpp"
 #include "raster/rasterizer.hpp"
 
@@ -17,6 +18,10 @@ class Pipeline {
   // Draws the batch as one primitive of the given type (one glBegin/glEnd).
   void draw(const VertexPlan& plan, Primitive prim, const VertexBatch& batch,
             raster::Rasterizer& rast);
+  // The same, with the window-space primitives sent to any sink (tests,
+  // later select/feedback).
+  void drawTo(const VertexPlan& plan, Primitive prim, const VertexBatch& batch,
+              PrimitiveSink& sink);
 
  private:
   struct Impl;

@@ -14,7 +14,7 @@ namespace softgl::pipeline {
 
 struct LightPlan {
   glm::vec4 ambient, diffuse, specular;
-  glm::vec4 positionEye;     // transformed by the modelview at glLight time
+  glm::vec4 positionEye;  // transformed by the modelview at glLight time
   glm::vec3 spotDirectionEye;
   float spotExponent = 0, spotCutoffDeg = 180, spotCosCutoff = -1;
   float constantAttenuation = 1, linearAttenuation = 0, quadraticAttenuation = 0;
@@ -32,7 +32,7 @@ struct VertexPlan {
 
   // Lighting (numLights == 0 && !lighting: colours pass through).
   bool lighting = false;
-  int numLights = 0;                  // enabled lights, compacted in order
+  int numLights = 0;  // enabled lights, compacted in order
   std::array<LightPlan, 8> lights{};
   std::array<Material, 2> material{};  // [0] front, [1] back
   glm::vec4 lightModelAmbient{0.2f, 0.2f, 0.2f, 1.0f};

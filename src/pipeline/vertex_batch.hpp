@@ -22,9 +22,9 @@ struct Material {
 };
 
 struct VertexBatch {
-  std::vector<glm::vec4> position;  // object coordinates
-  std::vector<glm::vec4> color;     // current colour at the vertex
-  std::vector<glm::vec3> normal;    // current normal at the vertex
+  std::vector<glm::vec4> position;                                // object coordinates
+  std::vector<glm::vec4> color;                                   // current colour at the vertex
+  std::vector<glm::vec3> normal;                                  // current normal at the vertex
   std::array<std::vector<glm::vec4>, kMaxTextureUnits> texcoord;  // stored for the texture issue
   std::vector<uint8_t> edgeFlag;
   // glMaterial between Begin and End: materialIndex[i] selects the

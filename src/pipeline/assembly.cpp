@@ -1,0 +1,71 @@
+#include "pipeline/assembly.hpp"
+
+#include <initializer_list>
+
+namespace softgl::pipeline {
+
+namespace {
+
+void addPolygon(Assembly& out, std::initializer_list<uint32_t> idx, uint32_t provoking,
+                uint8_t pivot, bool edgeFlags) {
+  const auto first = uint32_t(out.indices.size());
+  out.indices.insert(out.indices.end(), idx);
+  out.polygons.push_back({first, uint32_t(idx.size()), provoking, pivot, edgeFlags});
+}
+
+}  // namespace
+
+void assemble(Primitive prim, uint32_t n, Assembly& out) {
+  out.indices.clear();
+  out.polygons.clear();
+  out.lines.clear();
+  out.points.clear();
+  switch (prim) {
+    case Primitive::Points:
+      for (uint32_t i = 0; i < n; ++i) out.points.push_back(i);
+      break;
+    case Primitive::Lines:
+      for (uint32_t i = 0; i + 1 < n; i += 2) out.lines.push_back({i, i + 1, i + 1, true});
+      break;
+    case Primitive::LineStrip:
+    case Primitive::LineLoop:
+      if (n < 2) break;
+      for (uint32_t i = 0; i + 1 < n; ++i) out.lines.push_back({i, i + 1, i + 1, i == 0});
+      // The closing segment's provoking vertex is the first (table 2.9).
+      if (prim == Primitive::LineLoop) out.lines.push_back({n - 1, 0, 0, false});
+      break;
+    case Primitive::Triangles:
+      for (uint32_t i = 0; i + 2 < n; i += 3) addPolygon(out, {i, i + 1, i + 2}, i + 2, 0, true);
+      break;
+    case Primitive::TriangleStrip:
+      // Odd triangles swap their first two vertices so all share one winding.
+      for (uint32_t i = 0; i + 2 < n; ++i) {
+        if (i % 2 == 0)
+          addPolygon(out, {i, i + 1, i + 2}, i + 2, 0, false);
+        else
+          addPolygon(out, {i + 1, i, i + 2}, i + 2, 0, false);
+      }
+      break;
+    case Primitive::TriangleFan:
+      for (uint32_t i = 1; i + 1 < n; ++i) addPolygon(out, {0, i, i + 1}, i + 1, 0, false);
+      break;
+    case Primitive::Quads:
+      for (uint32_t i = 0; i + 3 < n; i += 4)
+        addPolygon(out, {i, i + 1, i + 2, i + 3}, i + 3, 1, true);
+      break;
+    case Primitive::QuadStrip:
+      for (uint32_t i = 0; i + 3 < n; i += 2)
+        addPolygon(out, {i, i + 1, i + 3, i + 2}, i + 3, 0, false);
+      break;
+    case Primitive::Polygon:
+      if (n < 3) break;
+      {
+        const auto first = uint32_t(out.indices.size());
+        for (uint32_t i = 0; i < n; ++i) out.indices.push_back(i);
+        out.polygons.push_back({first, n, 0, 0, true});
+      }
+      break;
+  }
+}
+
+}  // namespace softgl::pipeline

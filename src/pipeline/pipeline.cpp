@@ -1,0 +1,115 @@
+#include "pipeline/pipeline.hpp"
+
+#include "pipeline/assembly.hpp"
+#include "pipeline/lighting.hpp"
+#include "pipeline/primitive_output.hpp"
+#include "pipeline/shaded_vertices.hpp"
+#include "pipeline/vertex_transform.hpp"
+
+namespace softgl::pipeline {
+
+namespace {
+
+// Hands the pipeline's primitives to the rasterizer.
+class RasterizerSink final : public PrimitiveSink {
+ public:
+  explicit RasterizerSink(raster::Rasterizer& r) : r_(r) {}
+  void triangle(const raster::Vertex& a, const raster::Vertex& b, const raster::Vertex& c,
+                float depthOffset) override {
+    r_.triangle(a, b, c, depthOffset);
+  }
+  void line(const raster::Vertex& a, const raster::Vertex& b, float depthOffset) override {
+    r_.line(a, b, depthOffset);
+  }
+  void point(const raster::Vertex& p, float depthOffset) override { r_.point(p, depthOffset); }
+  void resetLineStipple() override { r_.resetLineStipple(); }
+
+ private:
+  raster::Rasterizer& r_;
+};
+
+}  // namespace
+
+struct Pipeline::Impl {
+  ShadedVertices sv;
+  LightingScratch lightScratch;
+  LitColors lit;
+  Assembly assembly;
+  OutputScratch output;
+
+  void draw(const VertexPlan& plan, Primitive prim, const VertexBatch& batch, PrimitiveSink& sink);
+  void shade(const VertexPlan& plan, const VertexBatch& batch);
+};
+
+void Pipeline::ImplDeleter::operator()(Impl* p) const {
+  delete p;
+}
+
+// Colours (lit or passed through), texture coordinates and window positions
+// into sv.win; back colours when two-sided lighting is on.
+void Pipeline::Impl::shade(const VertexPlan& plan, const VertexBatch& batch) {
+  const std::size_t n = batch.size();
+  sv.win.resize(n);
+  sv.twoSided = plan.lighting && plan.twoSide;
+  if (plan.lighting) {
+    lightVertices(plan, batch, sv.eye, lightScratch, lit);
+    for (std::size_t i = 0; i < n; ++i) setColors(sv.win[i], lit.color[0][i], lit.secondary[0][i]);
+    if (sv.twoSided) {
+      sv.backColor.swap(lit.color[1]);
+      sv.backSecondary.swap(lit.secondary[1]);
+    }
+  } else if (batch.color.size() == n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const glm::vec4& c = batch.color[i];
+      setColors(sv.win[i],
+                glm::vec4(clampColor(c.r), clampColor(c.g), clampColor(c.b), clampColor(c.a)),
+                glm::vec3(0.0f));
+    }
+  } else {
+    for (std::size_t i = 0; i < n; ++i) setColors(sv.win[i], glm::vec4(1.0f), glm::vec3(0.0f));
+  }
+  for (std::size_t i = 0; i < n; ++i) sv.win[i].v[raster::kFog] = 0.0f;
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    const auto& tc = batch.texcoord[std::size_t(u)];
+    const std::size_t base = std::size_t(raster::kTexCoord0 + 4 * u);
+    const bool have = tc.size() == n;
+    for (std::size_t i = 0; i < n; ++i) {
+      const glm::vec4 t = have ? tc[i] : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+      for (std::size_t k = 0; k < 4; ++k) sv.win[i].v[base + k] = t[int(k)];
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (sv.outcode[i] == 0) toWindow(plan, sv.clip[i], sv.win[i]);
+}
+
+void Pipeline::Impl::draw(const VertexPlan& plan, Primitive prim, const VertexBatch& batch,
+                          PrimitiveSink& sink) {
+  const std::size_t n = batch.size();
+  if (n == 0) return;
+  const bool needEye = plan.lighting || plan.clipPlaneMask != 0;
+  transformVertices(plan, batch, needEye, sv);
+  shade(plan, batch);
+  assemble(prim, uint32_t(n), assembly);
+  PrimitiveOutput out(plan, sv, batch.edgeFlag, sink, output);
+  for (uint32_t i : assembly.points) out.point(i);
+  for (const LineRef& l : assembly.lines) out.line(l);
+  for (const PolygonRef& p : assembly.polygons) out.polygon(assembly.indices.data() + p.first, p);
+  if (sv.twoSided) {  // give the buffers back to the lighting stage for reuse
+    sv.backColor.swap(lit.color[1]);
+    sv.backSecondary.swap(lit.secondary[1]);
+  }
+}
+
+void Pipeline::drawTo(const VertexPlan& plan, Primitive prim, const VertexBatch& batch,
+                      PrimitiveSink& sink) {
+  if (!impl_) impl_.reset(new Impl);
+  impl_->draw(plan, prim, batch, sink);
+}
+
+void Pipeline::draw(const VertexPlan& plan, Primitive prim, const VertexBatch& batch,
+                    raster::Rasterizer& rast) {
+  RasterizerSink sink(rast);
+  drawTo(plan, prim, batch, sink);
+}
+
+}  // namespace softgl::pipeline

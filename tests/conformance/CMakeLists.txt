@@ -42,6 +42,7 @@ list(SORT CONF_CASES)
 
 set(CONF_CASE_HELPER ${CMAKE_CURRENT_SOURCE_DIR}/cases/common/case.c)
 set(CONF_ALL_TARGETS "")
+set(CONF_MESA_TARGETS "")
 set(CONF_JSON_CASES "")
 
 foreach(src ${CONF_CASES})
@@ -64,6 +65,7 @@ foreach(src ${CONF_CASES})
     set_target_properties(conf_mesa_${tname} PROPERTIES SKIP_BUILD_RPATH TRUE
       OUTPUT_NAME ${tname} RUNTIME_OUTPUT_DIRECTORY ${CONF_OUT}/bin/mesa)
     list(APPEND CONF_ALL_TARGETS conf_mesa_${tname})
+    list(APPEND CONF_MESA_TARGETS conf_mesa_${tname})
     set(mesa_bin ${CONF_OUT}/bin/mesa/${tname})
   endif()
 
@@ -107,6 +109,7 @@ ${CONF_JSON_CASES}  ]
 ")
 
 add_custom_target(conformance_cases DEPENDS ${CONF_ALL_TARGETS})
+add_custom_target(conformance_mesa_cases DEPENDS ${CONF_MESA_TARGETS})
 # The whole suite, two workers, report in build/conformance/report.html.
 add_custom_target(conformance_report
   COMMAND ${Python3_EXECUTABLE} ${CONF_RUNNER} --config ${CONF_OUT}/config.json --jobs 2

@@ -11,3 +11,4 @@ gtest_discover_tests(softgl_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/conformance/CMakeLists.txt)
   add_subdirectory(conformance)
 endif()
+include(${CMAKE_CURRENT_SOURCE_DIR}/glu.cmake OPTIONAL)

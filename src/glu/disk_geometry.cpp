@@ -76,8 +76,8 @@ struct Disk {
       out.begin(GL_LINE_STRIP);
       for (int i = 0; i <= slices; ++i) {
         if (style.texture) out.texCoord(around.sin[i] / 2.0f + 0.5f, around.cos[i] / 2.0f + 0.5f);
-        out.vertex(static_cast<float>(inner) * around.sin[i],
-                   static_cast<float>(inner) * around.cos[i], 0.0f);
+        out.vertex(static_cast<float>(inner * static_cast<double>(around.sin[i])),
+                   static_cast<float>(inner * static_cast<double>(around.cos[i])), 0.0f);
       }
       out.end();
       return;

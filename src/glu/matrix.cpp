@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
 
 namespace softgl::glu {
@@ -23,26 +24,28 @@ std::optional<Mat4> perspective(double fovyDegrees, double aspect, double zNear,
   return m;
 }
 
-Mat4 lookAt(glm::dvec3 eye, glm::dvec3 center, glm::dvec3 up) {
-  // Normalizing a zero vector leaves it zero (as the classic GLU does) rather
-  // than producing NaN; the result is then a degenerate but finite matrix.
-  auto normalized = [](glm::dvec3 v) {
-    const double len = glm::length(v);
-    return len == 0.0 ? v : v / len;
+LookAtCommands lookAtCommands(glm::dvec3 eye, glm::dvec3 center, glm::dvec3 up) {
+  // Normalizing a zero vector leaves it zero rather than producing NaN; the
+  // result is then a degenerate but finite matrix.
+  auto normalized = [](glm::vec3 v) {
+    const auto len = static_cast<float>(std::sqrt(static_cast<double>(glm::dot(v, v))));
+    return len == 0.0f ? v : v / len;
   };
-  const glm::dvec3 forward = normalized(center - eye);
-  const glm::dvec3 side = normalized(glm::cross(forward, up));
-  const glm::dvec3 trueUp = glm::cross(side, forward);
-  Mat4 m(1.0);
+  const glm::vec3 forward = normalized(glm::vec3(center - eye));
+  const glm::vec3 side = normalized(glm::cross(forward, glm::vec3(up)));
+  const glm::vec3 trueUp = glm::cross(side, forward);
+  glm::mat4 rotation(1.0f);
   for (int c = 0; c < 3; ++c) {
-    m[c][0] = side[c];
-    m[c][1] = trueUp[c];
-    m[c][2] = -forward[c];
+    rotation[c][0] = side[c];
+    rotation[c][1] = trueUp[c];
+    rotation[c][2] = -forward[c];
   }
-  m[3][0] = -glm::dot(side, eye);
-  m[3][1] = -glm::dot(trueUp, eye);
-  m[3][2] = glm::dot(forward, eye);
-  return m;
+  return {rotation, -eye};
+}
+
+Mat4 lookAt(glm::dvec3 eye, glm::dvec3 center, glm::dvec3 up) {
+  const LookAtCommands c = lookAtCommands(eye, center, up);
+  return Mat4(c.rotation) * glm::translate(Mat4(1.0), c.translation);
 }
 
 Mat4 ortho2D(double left, double right, double bottom, double top) {
@@ -55,34 +58,42 @@ Mat4 ortho2D(double left, double right, double bottom, double top) {
   return m;
 }
 
+std::optional<PickCommands> pickCommands(double x, double y, double width, double height,
+                                         const Viewport& viewport) {
+  if (width <= 0.0 || height <= 0.0) return std::nullopt;
+  // Move the pick region's centre to the origin, then scale it to fill clip space.
+  return PickCommands{
+      {static_cast<float>((viewport.width - 2.0 * (x - viewport.x)) / width),
+       static_cast<float>((viewport.height - 2.0 * (y - viewport.y)) / height), 0.0f},
+      {static_cast<float>(viewport.width / width), static_cast<float>(viewport.height / height),
+       1.0f}};
+}
+
 std::optional<Mat4> pickMatrix(double x, double y, double width, double height,
                                const Viewport& viewport) {
-  if (width <= 0.0 || height <= 0.0) return std::nullopt;
-  // Scale the pick region to fill clip space and move its centre to the origin.
-  Mat4 m(1.0);
-  m[0][0] = viewport.width / width;
-  m[1][1] = viewport.height / height;
-  m[3][0] = (viewport.width - 2.0 * (x - viewport.x)) / width;
-  m[3][1] = (viewport.height - 2.0 * (y - viewport.y)) / height;
-  return m;
+  const auto c = pickCommands(x, y, width, height, viewport);
+  if (!c) return std::nullopt;
+  return glm::scale(glm::translate(Mat4(1.0), glm::dvec3(c->translation)), glm::dvec3(c->scale));
 }
 
 std::optional<glm::dvec3> project(glm::dvec3 object, const Mat4& model, const Mat4& proj,
                                   const Viewport& viewport) {
   const glm::dvec4 clip = proj * (model * glm::dvec4(object, 1.0));
   if (clip.w == 0.0) return std::nullopt;
-  const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
-  return glm::dvec3(viewport.x + (1.0 + ndc.x) * viewport.width / 2.0,
-                    viewport.y + (1.0 + ndc.y) * viewport.height / 2.0, (1.0 + ndc.z) / 2.0);
+  // Evaluated in the classic libGLU's order, so results round the same way.
+  const glm::dvec3 unit = glm::dvec3(clip) / clip.w * 0.5 + 0.5;
+  return glm::dvec3(unit.x * viewport.width + viewport.x, unit.y * viewport.height + viewport.y,
+                    unit.z);
 }
 
 std::optional<glm::dvec4> unproject4(glm::dvec4 window, const Mat4& model, const Mat4& proj,
                                      const Viewport& viewport, double nearVal, double farVal) {
   const std::optional<Mat4> inverse = invert(proj * model);
   if (!inverse) return std::nullopt;
-  const glm::dvec4 ndc(2.0 * (window.x - viewport.x) / viewport.width - 1.0,
-                       2.0 * (window.y - viewport.y) / viewport.height - 1.0,
-                       2.0 * (window.z - nearVal) / (farVal - nearVal) - 1.0, window.w);
+  const glm::dvec3 unit((window.x - viewport.x) / viewport.width,
+                        (window.y - viewport.y) / viewport.height,
+                        (window.z - nearVal) / (farVal - nearVal));
+  const glm::dvec4 ndc(unit * 2.0 - 1.0, window.w);
   const glm::dvec4 object = *inverse * ndc;
   if (object.w == 0.0) return std::nullopt;
   return object;

@@ -20,13 +20,29 @@ struct Viewport {
 // gluPerspective; no matrix when fovy is a multiple of 180, aspect is 0 or zNear == zFar.
 std::optional<Mat4> perspective(double fovyDegrees, double aspect, double zNear, double zFar);
 
-// gluLookAt, including the translation of the eye to the origin.
+// gluLookAt as the classic libGLU issues it: a single-precision rotation
+// (glMultMatrixf) followed by the translation of the eye to the origin
+// (glTranslated). Issuing the same two commands keeps images bit-identical.
+struct LookAtCommands {
+  glm::mat4 rotation;
+  glm::dvec3 translation;
+};
+LookAtCommands lookAtCommands(glm::dvec3 eye, glm::dvec3 center, glm::dvec3 up);
+// The product of those commands.
 Mat4 lookAt(glm::dvec3 eye, glm::dvec3 center, glm::dvec3 up);
 
 // gluOrtho2D: glOrtho with near -1 and far 1.
 Mat4 ortho2D(double left, double right, double bottom, double top);
 
-// gluPickMatrix; no matrix when the pick region is empty.
+// gluPickMatrix as glTranslatef then glScalef (as the classic libGLU issues
+// it); none when the pick region is empty.
+struct PickCommands {
+  glm::vec3 translation;
+  glm::vec3 scale;
+};
+std::optional<PickCommands> pickCommands(double x, double y, double width, double height,
+                                         const Viewport& viewport);
+// The product of those commands.
 std::optional<Mat4> pickMatrix(double x, double y, double width, double height,
                                const Viewport& viewport);
 

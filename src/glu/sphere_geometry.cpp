@@ -43,8 +43,11 @@ struct Sphere {
     const float pSmoothSin = smoothPolar.sin[rim], pSmoothCos = smoothPolar.cos[rim];
     const float pFlatSin = flatPolar.sin[flatBand], pFlatCos = flatPolar.cos[flatBand];
     if (style.normals == GLU_SMOOTH) {
+      // The apex normal. The classic libGLU takes the -z pole's slice entry
+      // at index `stacks` (it is scaled by sin(pi), about 1e-8); do the same
+      // where that index exists, so the stream stays bit-identical.
       const int pole = apexZ > 0.0f ? 0 : stacks;
-      normal(around, 0, smoothPolar.sin[pole], smoothPolar.cos[pole]);
+      normal(around, pole <= slices ? pole : 0, smoothPolar.sin[pole], smoothPolar.cos[pole]);
     }
     out.begin(GL_TRIANGLE_FAN);
     out.vertex(0.0f, 0.0f, apexZ);

@@ -40,13 +40,19 @@ GLAPI void GLAPIENTRY gluPerspective(GLdouble fovy, GLdouble aspect, GLdouble zN
 GLAPI void GLAPIENTRY gluLookAt(GLdouble eyeX, GLdouble eyeY, GLdouble eyeZ, GLdouble centerX,
                                 GLdouble centerY, GLdouble centerZ, GLdouble upX, GLdouble upY,
                                 GLdouble upZ) {
-  multiply(softgl::glu::lookAt({eyeX, eyeY, eyeZ}, {centerX, centerY, centerZ}, {upX, upY, upZ}));
+  const auto c =
+      softgl::glu::lookAtCommands({eyeX, eyeY, eyeZ}, {centerX, centerY, centerZ}, {upX, upY, upZ});
+  glMultMatrixf(glm::value_ptr(c.rotation));
+  glTranslated(c.translation.x, c.translation.y, c.translation.z);
 }
 
 GLAPI void GLAPIENTRY gluPickMatrix(GLdouble x, GLdouble y, GLdouble delX, GLdouble delY,
                                     GLint* viewport) {
   if (!viewport) return;
-  if (const auto m = softgl::glu::pickMatrix(x, y, delX, delY, toViewport(viewport))) multiply(*m);
+  if (const auto c = softgl::glu::pickCommands(x, y, delX, delY, toViewport(viewport))) {
+    glTranslatef(c->translation.x, c->translation.y, c->translation.z);
+    glScalef(c->scale.x, c->scale.y, c->scale.z);
+  }
 }
 
 GLAPI GLint GLAPIENTRY gluProject(GLdouble objX, GLdouble objY, GLdouble objZ,

@@ -1,0 +1,24 @@
+/* One user clip plane, x + y <= 0.3: new vertices on the cut get interpolated colours. */
+#include "case.h"
+
+int main(int argc, char** argv) {
+  case_init(argc, argv, 64, 64);
+  case_unit_projection();
+  glClear(GL_COLOR_BUFFER_BIT);
+  GLdouble eq[4] = {-1, -1, 0, 0.3};
+  glClipPlane(GL_CLIP_PLANE0, eq);
+  glEnable(GL_CLIP_PLANE0);
+  glBegin(GL_TRIANGLES);
+  glColor3f(1, 0, 0);
+  glVertex2f(-1, -1);
+  glColor3f(0, 1, 0);
+  glVertex2f(1, -1);
+  glColor3f(0, 0, 1);
+  glVertex2f(0, 1);
+  glEnd();
+  GLdouble got[4];
+  glGetClipPlane(GL_CLIP_PLANE0, got);
+  log_doubles("GL_CLIP_PLANE0", 4, got);
+  log_int("glIsEnabled(GL_CLIP_PLANE0)", glIsEnabled(GL_CLIP_PLANE0));
+  return case_finish();
+}

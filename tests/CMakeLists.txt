@@ -6,6 +6,9 @@ add_executable(softgl_unit_tests ${SOFTGL_UNIT_SOURCES})
 target_compile_options(softgl_unit_tests PRIVATE ${SOFTGL_WARNINGS})
 target_link_libraries(softgl_unit_tests PRIVATE
   softgl_impl GTest::gtest GTest::gtest_main)
+# OSMesaGetProcAddress looks names up in the dynamic symbol table of the
+# object that holds it; statically linked here, that is the executable's.
+set_target_properties(softgl_unit_tests PROPERTIES ENABLE_EXPORTS ON)
 gtest_discover_tests(softgl_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/conformance/CMakeLists.txt)

@@ -1,0 +1,42 @@
+# Drop-in tests: unmodified programs compiled against Mesa's headers and
+# linked against Mesa's libraries, run with LD_LIBRARY_PATH=build/lib so that
+# the dynamic linker loads softgl under Mesa's names. And the ABI check of
+# the libraries themselves.
+add_test(NAME check_exports
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_exports.py
+          ${CMAKE_BINARY_DIR}/lib ${CMAKE_SOURCE_DIR}/include/GL/osmesa.h)
+set_tests_properties(check_exports PROPERTIES LABELS "dropin;exports")
+
+# Mesa's files only: NO_CMAKE_PATH keeps our own build/lib out of the search.
+find_path(SOFTGL_MESA_INCLUDE_DIR GL/osmesa.h NO_CMAKE_PATH NO_CMAKE_ENVIRONMENT_PATH)
+find_library(SOFTGL_MESA_OSMESA NAMES libOSMesa.so.8 NO_CMAKE_PATH NO_CMAKE_ENVIRONMENT_PATH)
+find_library(SOFTGL_MESA_GL NAMES libGL.so.1 NO_CMAKE_PATH NO_CMAKE_ENVIRONMENT_PATH)
+find_library(SOFTGL_MESA_GLU NAMES libGLU.so.1 NO_CMAKE_PATH NO_CMAKE_ENVIRONMENT_PATH)
+if(NOT SOFTGL_MESA_INCLUDE_DIR OR NOT SOFTGL_MESA_OSMESA OR NOT SOFTGL_MESA_GLU
+   OR NOT SOFTGL_MESA_GL)
+  message(STATUS "Mesa's OSMesa, GL or GLU not found: no drop-in tests")
+  return()
+endif()
+
+# The project's warnings that C has (SOFTGL_WARNINGS is for C++).
+set(SOFTGL_C_WARNINGS ${SOFTGL_WARNINGS})
+list(REMOVE_ITEM SOFTGL_C_WARNINGS -Wnon-virtual-dtor)
+
+# name: the test; DROPIN_LINKS_LIBGL: whether libGL.so.1 is linked; libraries in link order.
+function(softgl_dropin name source links_libgl)
+  add_executable(${name} ${source})
+  target_compile_options(${name} PRIVATE ${SOFTGL_C_WARNINGS})
+  target_compile_definitions(${name} PRIVATE DROPIN_LINKS_LIBGL=${links_libgl})
+  target_include_directories(${name} SYSTEM PRIVATE ${SOFTGL_MESA_INCLUDE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARGN} ${CMAKE_DL_LIBS})
+  add_dependencies(${name} OSMesa GL)  # run on what this build made
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS dropin
+    ENVIRONMENT "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib")
+endfunction()
+
+softgl_dropin(dropin_osmesa_only osmesa_only.c 0 ${SOFTGL_MESA_OSMESA})
+softgl_dropin(dropin_osmesa_glu osmesa_glu_gl.c 0 ${SOFTGL_MESA_OSMESA} ${SOFTGL_MESA_GLU})
+# libGL.so.1 first, as where GLU itself pulls it in: GL calls bind to libGL.so.1.
+softgl_dropin(dropin_osmesa_glu_gl osmesa_glu_gl.c 1
+  ${SOFTGL_MESA_GL} ${SOFTGL_MESA_OSMESA} ${SOFTGL_MESA_GLU})

@@ -1,6 +1,8 @@
 // The span stages: polygon stipple, depth test, colour mask and write.
 #include "raster/fragment_stages.hpp"
 
+#include <algorithm>
+
 #include "raster/color_format.hpp"
 #include "raster/framebuffer_access.hpp"
 
@@ -109,7 +111,9 @@ SpanStage colorWriteFor(const ColorBuffer& cb, const std::array<bool, 4>& mask) 
 }  // namespace
 
 bool chainNeedsDepth(const FragmentPlan& frag, const Framebuffer& fb) {
-  return frag.depthTest && fb.depth.bits > 0 && !fb.depth.values.empty();
+  const auto pixels = static_cast<std::size_t>(std::max(fb.width(), 0)) *
+                      static_cast<std::size_t>(std::max(fb.height(), 0));
+  return frag.depthTest && fb.depth.bits > 0 && fb.depth.values.size() >= pixels;
 }
 
 FragmentChain buildFragmentChain(const FragmentPlan& frag, const Framebuffer& fb,

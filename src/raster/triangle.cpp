@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "raster/framebuffer_access.hpp"
+#include "raster/guard_band_clip.hpp"
 #include "raster/rasterizer.hpp"
 #include "raster/triangle_setup.hpp"
 
@@ -25,8 +26,15 @@ struct PlaneSolver {
 };
 
 bool finiteVertex(const Vertex& v) {
-  return std::isfinite(v.z) && std::isfinite(v.invW);
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.invW);
 }
+
+bool insideGuardBand(const Vertex& v) {
+  return std::fabs(double{v.x}) <= kGuardBand && std::fabs(double{v.y}) <= kGuardBand;
+}
+
+// Clipped pieces are cut well inside the guard band.
+constexpr double kGuardClipLimit = kGuardBand / 2;
 
 }  // namespace
 
@@ -34,6 +42,14 @@ void Rasterizer::triangle(const Vertex& a, const Vertex& b, const Vertex& c, flo
   if (fb_ == nullptr || clip_.w <= 0 || clip_.h <= 0) return;
   if (!finiteVertex(a) || !finiteVertex(b) || !finiteVertex(c) || !std::isfinite(depthOffset))
     return;
+  if (!insideGuardBand(a) || !insideGuardBand(b) || !insideGuardBand(c)) {
+    Vertex poly[kGuardClipMaxVertices];
+    const int n = clipToGuardBand(a, b, c, kGuardClipLimit, prim_.perspective, varyings_, poly);
+    Vertex first = poly[0];
+    if (prim_.flatShade) first.v = a.v;  // flat pieces all take a's values
+    for (int i = 1; i + 1 < n; ++i) triangle(first, poly[i], poly[i + 1], depthOffset);
+    return;
+  }
   TriangleCoverage cov;
   if (!cov.setup(a, b, c, clip_)) return;
   const Vertex& v0 = a;

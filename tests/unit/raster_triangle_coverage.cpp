@@ -247,6 +247,25 @@ TEST(RasterTriangle, HostileCoordinatesNeverCrashOrHang) {
   const uint64_t before = r.fragmentsWritten();
   r.triangle(vert(-2000000, -2000000), vert(2000000, -2000000), vert(0, 2000000), 0);
   EXPECT_EQ(r.fragmentsWritten() - before, 64u * 64u);
+  // Beyond the guard band the triangle is clipped in window space, not dropped.
+  for (float far : {3e6f, 1e9f, 1e30f, 3e38f}) {
+    TestFramebuffer f(64, 64);
+    Rasterizer g;
+    g.begin(PrimitivePlan{}, FragmentPlan{}, f.fb);
+    g.triangle(vert(0, 0), vert(far, 0), vert(0, 64), 0);  // up to y = 64 - 64x/far
+    EXPECT_EQ(g.fragmentsWritten(), 64u * 64u) << far;
+    g.triangle(vert(-far, -far), vert(far, -far), vert(0, far), 0);  // covers all again
+    EXPECT_EQ(g.fragmentsWritten(), 2u * 64u * 64u) << far;
+  }
+}
+
+TEST(RasterTriangle, GuardBandClipKeepsSharedEdgesWatertight) {
+  // Two triangles sharing an edge that leaves the guard band: no gap, no overlap.
+  const float far = 1e12f;
+  const std::vector<Tri> tris{{vert(-far, 10.25f), vert(far, 20.75f), vert(0, 64)},
+                              {vert(far, 20.75f), vert(-far, 10.25f), vert(0, 0)}};
+  TestFramebuffer t(64, 64);
+  EXPECT_EQ(drawAll(tris, t), 64u * 64u);
 }
 
 }  // namespace

@@ -7,6 +7,14 @@ add_test(NAME check_exports
           ${CMAKE_BINARY_DIR}/lib ${CMAKE_SOURCE_DIR}/include/GL/osmesa.h)
 set_tests_properties(check_exports PROPERTIES LABELS "dropin;exports")
 
+# Install into a scratch prefix and build a consumer with find_package and pkg-config.
+add_test(NAME install_consumer
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+          -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install_check.cmake)
+set_tests_properties(install_consumer PROPERTIES LABELS "dropin;install")
+
 # Mesa's files only: NO_CMAKE_PATH keeps our own build/lib out of the search.
 find_path(SOFTGL_MESA_INCLUDE_DIR GL/osmesa.h NO_CMAKE_PATH NO_CMAKE_ENVIRONMENT_PATH)
 find_library(SOFTGL_MESA_OSMESA NAMES libOSMesa.so.8 NO_CMAKE_PATH NO_CMAKE_ENVIRONMENT_PATH)

@@ -30,8 +30,16 @@ endif()
 set(SOFTGL_C_WARNINGS ${SOFTGL_WARNINGS})
 list(REMOVE_ITEM SOFTGL_C_WARNINGS -Wnon-virtual-dtor)
 
-# name: the test; DROPIN_LINKS_LIBGL: whether libGL.so.1 is linked; libraries in link order.
-function(softgl_dropin name source links_libgl)
+# The drop-in names without GLU, so that the system's libGLU.so.1 is loaded.
+set(SOFTGL_DROPIN_NO_GLU ${CMAKE_CURRENT_BINARY_DIR}/lib-without-glu)
+file(MAKE_DIRECTORY ${SOFTGL_DROPIN_NO_GLU})
+foreach(lib libsoftgl.so.0 libOSMesa.so.8 libGL.so.1)
+  file(CREATE_LINK ${CMAKE_BINARY_DIR}/lib/${lib} ${SOFTGL_DROPIN_NO_GLU}/${lib} SYMBOLIC)
+endforeach()
+
+# name: the test; libdir: its LD_LIBRARY_PATH; links_libgl: whether
+# libGL.so.1 is linked; then the libraries in link order.
+function(softgl_dropin name source libdir links_libgl)
   add_executable(${name} ${source})
   target_compile_options(${name} PRIVATE ${SOFTGL_C_WARNINGS})
   target_compile_definitions(${name} PRIVATE DROPIN_LINKS_LIBGL=${links_libgl})
@@ -39,12 +47,15 @@ function(softgl_dropin name source links_libgl)
   target_link_libraries(${name} PRIVATE ${ARGN} ${CMAKE_DL_LIBS})
   add_dependencies(${name} OSMesa GL)  # run on what this build made
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES LABELS dropin
-    ENVIRONMENT "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib")
+  set_tests_properties(${name} PROPERTIES LABELS dropin ENVIRONMENT "LD_LIBRARY_PATH=${libdir}")
 endfunction()
 
-softgl_dropin(dropin_osmesa_only osmesa_only.c 0 ${SOFTGL_MESA_OSMESA})
-softgl_dropin(dropin_osmesa_glu osmesa_glu_gl.c 0 ${SOFTGL_MESA_OSMESA} ${SOFTGL_MESA_GLU})
-# libGL.so.1 first, as where GLU itself pulls it in: GL calls bind to libGL.so.1.
-softgl_dropin(dropin_osmesa_glu_gl osmesa_glu_gl.c 1
+set(lib ${CMAKE_BINARY_DIR}/lib)
+softgl_dropin(dropin_osmesa_only osmesa_only.c ${lib} 0 ${SOFTGL_MESA_OSMESA})
+# The system GLU, whose GL calls must reach softgl through libOSMesa.so.8.
+softgl_dropin(dropin_osmesa_glu osmesa_glu_gl.c ${SOFTGL_DROPIN_NO_GLU} 0
+  ${SOFTGL_MESA_OSMESA} ${SOFTGL_MESA_GLU})
+# libGL.so.1 first, as where the system GLU itself pulls it in: GL calls
+# bind to libGL.so.1, OSMesa calls to libOSMesa.so.8, both loaded.
+softgl_dropin(dropin_osmesa_glu_gl osmesa_glu_gl.c ${SOFTGL_DROPIN_NO_GLU} 1
   ${SOFTGL_MESA_GL} ${SOFTGL_MESA_OSMESA} ${SOFTGL_MESA_GLU})

@@ -2,8 +2,9 @@
  * - DROPIN_LINKS_LIBGL=1: it links libGL.so.1 too (as programs do whose GLU
  *   pulls in libGL.so.1), so both drop-in names are loaded; they must lead to
  *   one implementation and one GL state.
- * - DROPIN_LINKS_LIBGL=0: only libOSMesa.so.8 and GLU, whose GL calls go to
- *   glvnd's libOpenGL.so.0 on this system unless libOSMesa.so.8 shadows it. */
+ * - DROPIN_LINKS_LIBGL=0: only libOSMesa.so.8 and the system GLU, whose GL
+ *   calls go to glvnd's libOpenGL.so.0 on this system unless libOSMesa.so.8
+ *   comes first in the lookup order. */
 #include "dropin_common.h" /* first: it defines _GNU_SOURCE */
 
 #include <GL/glu.h>
@@ -62,7 +63,8 @@ int main(void) {
     check(getDoublev && m[0] == 0.5 && m[5] == 0.25 && m[12] == -1.0 && m[13] == -1.0,
           "gluOrtho2D's projection is read back through %s", kGL);
   }
-  check(gluErrorString(GLU_INVALID_ENUM) != NULL, "gluErrorString");
+  check(gluErrorString(GLU_INVALID_ENUM) != NULL, "gluErrorString (GLU is %s)",
+        objectOf(fnAddress((AnyFn)&gluErrorString)));
   check(glGetError() == GL_NO_ERROR, "no GL error");
 
   OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);

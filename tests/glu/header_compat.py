@@ -34,7 +34,7 @@ for name in sorted(set(ref_macros) | set(our_macros)):
         failures.append(f"macro {name}: reference {ref_macros.get(name)}, ours {our_macros.get(name)}")
 
 text = re.sub(r"/\*.*?\*/", "", pathlib.Path(reference).read_text(), flags=re.S)
-prototypes = [" ".join(p.split()) for p in re.findall(r"GLAPI[^;]*?\(.*?\)\s*;", text, re.S)]
+prototypes = [" ".join(p.split()) for p in re.findall(r"^GLAPI\s[^;#]*;", text, re.M)]
 names = {re.search(r"(glu\w+)\s*\(", p).group(1) for p in prototypes}
 if len(prototypes) < 50:
     failures.append(f"only {len(prototypes)} prototypes found in {reference}")

@@ -3,6 +3,12 @@
 // precision: Sutherland-Hodgman for polygons, parametric for lines.
 // New vertices interpolate every varying (front and back colours, texture
 // coordinates) linearly in clip space, as GL specifies.
+//
+// No guard band: x and y are clipped exactly to the view volume. The
+// rasterizer only bounds fragments by the framebuffer and scissor, so a guard
+// band would let triangles spill outside a viewport smaller than the window.
+// Exact clipping also bounds window coordinates by the viewport, far inside
+// the rasterizer's 8-subpixel-bit fixed-point range.
 #include <array>
 #include <cstdint>
 #include <vector>

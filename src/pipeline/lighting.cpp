@@ -112,6 +112,9 @@ void accumulateLight(const VertexPlan& plan, const LightPlan& light, const Mater
   const glm::vec3 difProd = glm::vec3(mat.diffuse) * ld;
   const glm::vec3 specProd = glm::vec3(mat.specular) * lsp;
   const glm::vec3 viewInf(0.0f, 0.0f, 1.0f);
+  // Infinite light and infinite viewer: the half vector is the same everywhere.
+  const bool constantHalf = !ls.local && !plan.localViewer;
+  const glm::vec3 halfInf = safeNormalize(ls.direction + viewInf);
   for (std::size_t i = 0; i < n; ++i) {
     const glm::vec3 nrm = normalSign * s.normal[i];
     glm::vec3 vp;  // unit vector from the vertex to the light
@@ -133,8 +136,10 @@ void accumulateLight(const VertexPlan& plan, const LightPlan& light, const Mater
     const float nDotL = glm::dot(nrm, vp);
     if (nDotL > 0.0f) {
       term += nDotL * (kUniform ? difProd : glm::vec3(s.diffuse[i]) * ld);
-      const glm::vec3 eyeDir = plan.localViewer ? safeNormalize(-s.eyePos[i]) : viewInf;
-      const float nDotH = glm::dot(nrm, safeNormalize(vp + eyeDir));
+      glm::vec3 h = halfInf;
+      if (!constantHalf)
+        h = safeNormalize(vp + (plan.localViewer ? safeNormalize(-s.eyePos[i]) : viewInf));
+      const float nDotH = glm::dot(nrm, h);
       if (nDotH > 0.0f) {
         const float shin = kUniform ? mat.shininess : s.shininess[i];
         s.spec[i] +=

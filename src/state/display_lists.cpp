@@ -105,7 +105,6 @@ void decodeByteGroups(GLsizei n, int groupSize, const void* lists, std::vector<G
 
 GLenum decodeListNames(GLsizei n, GLenum type, const void* lists, std::vector<GLuint>& offsets) {
   offsets.clear();
-  if (n < 0) return GL_INVALID_VALUE;
   switch (type) {
     case GL_BYTE:
     case GL_UNSIGNED_BYTE:
@@ -121,6 +120,7 @@ GLenum decodeListNames(GLsizei n, GLenum type, const void* lists, std::vector<GL
     default:
       return GL_INVALID_ENUM;
   }
+  if (n < 0) return GL_INVALID_VALUE;  // after the type, as Mesa orders them
   if (n == 0 || lists == nullptr) return GL_NO_ERROR;
   offsets.reserve(static_cast<std::size_t>(n));
   switch (type) {

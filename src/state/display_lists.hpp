@@ -24,7 +24,7 @@ void callList(Context& ctx, GLuint list);
 void callListOffsets(Context& ctx, GLenum error, std::span<const GLuint> offsets);
 
 // Decodes glCallLists' array into `offsets`. Returns the error the arguments
-// carry (INVALID_VALUE for n < 0, INVALID_ENUM for a bad type), or
+// carry (INVALID_ENUM for a bad type, then INVALID_VALUE for n < 0), or
 // GL_NO_ERROR.
 GLenum decodeListNames(GLsizei n, GLenum type, const void* lists, std::vector<GLuint>& offsets);
 

@@ -161,8 +161,8 @@ TEST(StateLists, CallListsErrors) {
   EXPECT_EQ(error(), GLenum(GL_INVALID_ENUM));
   glCallLists(-1, GL_INT, names);
   EXPECT_EQ(error(), GLenum(GL_INVALID_VALUE));
-  glCallLists(-1, 0x1234, names);  // as Mesa: the count is checked first
-  EXPECT_EQ(error(), GLenum(GL_INVALID_VALUE));
+  glCallLists(-1, 0x1234, names);  // as Mesa: the type is checked first
+  EXPECT_EQ(error(), GLenum(GL_INVALID_ENUM));
   glCallLists(0, GL_INT, nullptr);
   EXPECT_EQ(error(), GLenum(GL_NO_ERROR));
 }

@@ -1,0 +1,306 @@
+#include "raster/pixel_pack.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "raster/framebuffer_access.hpp"
+
+namespace softgl::raster {
+
+namespace {
+
+struct PackedLayout {
+  int bytes = 0;
+  int count = 0;
+  std::array<int, 4> bits{};
+  bool reversed = false;
+};
+
+PackedLayout packedLayout(PixelType t) {
+  using T = PixelType;
+  switch (t) {
+    case T::UByte332:
+      return {1, 3, {3, 3, 2, 0}, false};
+    case T::UByte233Rev:
+      return {1, 3, {3, 3, 2, 0}, true};
+    case T::UShort565:
+      return {2, 3, {5, 6, 5, 0}, false};
+    case T::UShort565Rev:
+      return {2, 3, {5, 6, 5, 0}, true};
+    case T::UShort4444:
+      return {2, 4, {4, 4, 4, 4}, false};
+    case T::UShort4444Rev:
+      return {2, 4, {4, 4, 4, 4}, true};
+    case T::UShort5551:
+      return {2, 4, {5, 5, 5, 1}, false};
+    case T::UShort1555Rev:
+      return {2, 4, {5, 5, 5, 1}, true};
+    case T::UInt8888:
+      return {4, 4, {8, 8, 8, 8}, false};
+    case T::UInt8888Rev:
+      return {4, 4, {8, 8, 8, 8}, true};
+    case T::UInt1010102:
+      return {4, 4, {10, 10, 10, 2}, false};
+    case T::UInt2101010Rev:
+      return {4, 4, {10, 10, 10, 2}, true};
+    default:
+      return {};
+  }
+}
+
+std::size_t elementBytes(PixelType t) {
+  switch (t) {
+    case PixelType::UByte:
+    case PixelType::Byte:
+      return 1;
+    case PixelType::UShort:
+    case PixelType::Short:
+      return 2;
+    case PixelType::UInt:
+    case PixelType::Int:
+    case PixelType::Float:
+      return 4;
+    default:
+      return static_cast<std::size_t>(packedLayout(t).bytes);
+  }
+}
+
+// Unsigned normalized: round(f * (2^bits - 1)) of f clamped to [0,1].
+double toUnsigned(double f, int bits) {
+  const double max = std::ldexp(1.0, bits) - 1.0;
+  const double c = f > 0.0 ? (f < 1.0 ? f : 1.0) : 0.0;  // NaN -> 0
+  return std::floor(c * max + 0.5);
+}
+
+// Signed normalized, the inverse of GL 1.5 table 2.6's f = (2c + 1) / (2^b - 1)
+// rounded half up: c = floor((2^b - 1) f / 2); 1 -> 2^(b-1) - 1, 0 -> 0.
+double toSigned(double f, int bits) {
+  const double c = f > -1.0 ? (f < 1.0 ? f : 1.0) : (f <= -1.0 ? -1.0 : 0.0);  // NaN -> 0
+  const double max = std::ldexp(1.0, bits - 1) - 1.0;
+  return std::clamp(std::floor((std::ldexp(1.0, bits) - 1.0) * c / 2.0), -max - 1.0, max);
+}
+
+template <typename T>
+void put(uint8_t* p, T v, bool swap) {
+  std::memcpy(p, &v, sizeof(T));
+  if (swap && sizeof(T) > 1) std::reverse(p, p + sizeof(T));
+}
+
+// Stores n component values (normalized colour/depth, or stencil indices
+// when index) as type t.
+void storeComponents(const double* v, std::size_t n, PixelType t, bool index, bool swap,
+                     uint8_t* out) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double f = v[i];
+    // Indices convert as integers, masked to the type's width (§4.3.2).
+    const auto idx = static_cast<int64_t>(f);
+    switch (t) {
+      case PixelType::UByte:
+        put<uint8_t>(out + i, static_cast<uint8_t>(index ? idx : toUnsigned(f, 8)), swap);
+        break;
+      case PixelType::Byte:
+        put<int8_t>(out + i, static_cast<int8_t>(index ? idx : toSigned(f, 8)), swap);
+        break;
+      case PixelType::UShort:
+        put<uint16_t>(out + 2 * i, static_cast<uint16_t>(index ? idx : toUnsigned(f, 16)), swap);
+        break;
+      case PixelType::Short:
+        put<int16_t>(out + 2 * i, static_cast<int16_t>(index ? idx : toSigned(f, 16)), swap);
+        break;
+      case PixelType::UInt:
+        put<uint32_t>(out + 4 * i, static_cast<uint32_t>(index ? idx : toUnsigned(f, 32)), swap);
+        break;
+      case PixelType::Int:
+        put<int32_t>(out + 4 * i, static_cast<int32_t>(index ? idx : toSigned(f, 32)), swap);
+        break;
+      default:
+        put<float>(out + 4 * i, static_cast<float>(f), swap);
+        break;
+    }
+  }
+}
+
+// One pixel's components (already in the format's order) as a packed element.
+void storePacked(const double* v, PixelType t, bool swap, uint8_t* out) {
+  const PackedLayout L = packedLayout(t);
+  int total = 8 * L.bytes;
+  uint32_t word = 0;
+  int low = 0;
+  for (int c = 0; c < L.count; ++c) {
+    const int bits = L.bits[static_cast<std::size_t>(c)];
+    const auto value = static_cast<uint32_t>(toUnsigned(v[c], bits));
+    int shift = 0;
+    if (L.reversed) {
+      shift = low;
+      low += bits;
+    } else {
+      total -= bits;
+      shift = total;
+    }
+    word |= value << shift;
+  }
+  switch (L.bytes) {
+    case 1:
+      put<uint8_t>(out, static_cast<uint8_t>(word), swap);
+      break;
+    case 2:
+      put<uint16_t>(out, static_cast<uint16_t>(word), swap);
+      break;
+    default:
+      put<uint32_t>(out, word, swap);
+      break;
+  }
+}
+
+// The format's components of RGBA colour c, in memory order.
+int colorComponents(PixelFormat f, const std::array<float, 4>& c, bool clamp, double* out) {
+  const double r = c[0], g = c[1], b = c[2], a = c[3];
+  auto lum = [&] {
+    const double l = r + g + b;  // GL 1.5 §4.3.2: L = R + G + B, then clamped
+    return clamp ? std::clamp(l, 0.0, 1.0) : l;
+  };
+  switch (f) {
+    case PixelFormat::Red:
+      out[0] = r;
+      return 1;
+    case PixelFormat::Green:
+      out[0] = g;
+      return 1;
+    case PixelFormat::Blue:
+      out[0] = b;
+      return 1;
+    case PixelFormat::Alpha:
+      out[0] = a;
+      return 1;
+    case PixelFormat::RGB:
+      out[0] = r, out[1] = g, out[2] = b;
+      return 3;
+    case PixelFormat::BGR:
+      out[0] = b, out[1] = g, out[2] = r;
+      return 3;
+    case PixelFormat::BGRA:
+      out[0] = b, out[1] = g, out[2] = r, out[3] = a;
+      return 4;
+    case PixelFormat::Luminance:
+      out[0] = lum();
+      return 1;
+    case PixelFormat::LuminanceAlpha:
+      out[0] = lum(), out[1] = a;
+      return 2;
+    default:
+      out[0] = r, out[1] = g, out[2] = b, out[3] = a;
+      return 4;
+  }
+}
+
+}  // namespace
+
+int componentCount(PixelFormat f) {
+  switch (f) {
+    case PixelFormat::RGB:
+    case PixelFormat::BGR:
+      return 3;
+    case PixelFormat::RGBA:
+    case PixelFormat::BGRA:
+      return 4;
+    case PixelFormat::LuminanceAlpha:
+      return 2;
+    default:
+      return 1;
+  }
+}
+
+bool isPackedType(PixelType t) {
+  return packedLayout(t).bytes != 0;
+}
+int packedComponents(PixelType t) {
+  return packedLayout(t).count;
+}
+
+std::size_t pixelBytes(PixelFormat f, PixelType t) {
+  if (isPackedType(t)) return elementBytes(t);
+  return static_cast<std::size_t>(componentCount(f)) * elementBytes(t);
+}
+
+std::size_t rowStride(PixelFormat f, PixelType t, const PackLayout& layout, int width) {
+  const std::size_t l = static_cast<std::size_t>(layout.rowLength > 0 ? layout.rowLength : width);
+  const std::size_t s = elementBytes(t);
+  const std::size_t a = static_cast<std::size_t>(layout.alignment);
+  const std::size_t bytes = l * pixelBytes(f, t);
+  if (s >= a) return bytes;
+  return (bytes + a - 1) / a * a;  // a * ceil(s n l / a)
+}
+
+void readPixels(const Framebuffer& fb, const PixelRect& rect, PixelFormat format, PixelType type,
+                const PackLayout& layout, bool clampColor, void* dest) {
+  if (rect.width <= 0 || rect.height <= 0 || !dest) return;
+  const std::size_t stride = rowStride(format, type, layout, rect.width);
+  const std::size_t pixel = pixelBytes(format, type);
+  const bool packed = isPackedType(type);
+  const bool index = format == PixelFormat::Stencil;
+  const int n = componentCount(format);
+  // The colour conversion to fixed point clamps anyway; float output keeps
+  // unclamped values only for unclamped float buffers.
+  const bool clamp = clampColor || type != PixelType::Float;
+  std::vector<double> values(static_cast<std::size_t>(rect.width) * static_cast<std::size_t>(n));
+  auto* base = static_cast<uint8_t*>(dest) + static_cast<std::size_t>(layout.skipRows) * stride +
+               static_cast<std::size_t>(layout.skipPixels) * pixel;
+  const double depthScale = fb.depth.bits > 0 ? 1.0 / static_cast<double>(fb.depth.maxValue()) : 0;
+
+  for (int row = 0; row < rect.height; ++row) {
+    const int y = rect.y + row;
+    const bool rowInside = y >= 0 && y < fb.height();
+    for (int i = 0; i < rect.width; ++i) {
+      const int x = rect.x + i;
+      double* v = &values[static_cast<std::size_t>(i) * static_cast<std::size_t>(n)];
+      if (!rowInside || x < 0 || x >= fb.width()) {
+        std::fill(v, v + n, 0.0);  // GL leaves these undefined; we write zero
+        continue;
+      }
+      const std::size_t at = static_cast<std::size_t>(y) * static_cast<std::size_t>(fb.width()) +
+                             static_cast<std::size_t>(x);
+      if (format == PixelFormat::Depth) {
+        v[0] = fb.depth.values.size() > at ? fb.depth.values[at] * depthScale : 0.0;
+      } else if (index) {
+        v[0] = fb.stencil.values.size() > at ? fb.stencil.values[at] : 0.0;
+      } else {
+        std::array<float, 4> c = readColor(fb, x, y);
+        if (clamp)
+          for (float& ch : c) ch = std::clamp(ch, 0.0f, 1.0f);
+        colorComponents(format, c, clamp, v);
+      }
+    }
+    uint8_t* out = base + static_cast<std::size_t>(row) * stride;
+    if (packed) {
+      for (int i = 0; i < rect.width; ++i)
+        storePacked(&values[static_cast<std::size_t>(i * n)], type, layout.swapBytes,
+                    out + static_cast<std::size_t>(i) * pixel);
+    } else {
+      storeComponents(values.data(), values.size(), type, index, layout.swapBytes, out);
+    }
+  }
+}
+
+void packBitmap(const uint8_t* bits, int width, int height, std::size_t srcRowBytes,
+                const PackLayout& layout, uint8_t* dest) {
+  const std::size_t l = static_cast<std::size_t>(layout.rowLength > 0 ? layout.rowLength : width);
+  const std::size_t a = static_cast<std::size_t>(layout.alignment);
+  const std::size_t k = (l + 7) / 8;
+  const std::size_t stride = (k + a - 1) / a * a;
+  for (int y = 0; y < height; ++y) {
+    uint8_t* row = dest + (static_cast<std::size_t>(layout.skipRows + y)) * stride;
+    const uint8_t* src = bits + static_cast<std::size_t>(y) * srcRowBytes;
+    for (int x = 0; x < width; ++x) {
+      const bool on = (src[x >> 3] >> (7 - (x & 7))) & 1;
+      const std::size_t bit = static_cast<std::size_t>(layout.skipPixels + x);
+      const int shift = layout.lsbFirst ? static_cast<int>(bit & 7) : 7 - static_cast<int>(bit & 7);
+      const auto m = static_cast<uint8_t>(1u << shift);
+      row[bit >> 3] = static_cast<uint8_t>(on ? (row[bit >> 3] | m) : (row[bit >> 3] & ~m));
+    }
+  }
+}
+
+}  // namespace softgl::raster

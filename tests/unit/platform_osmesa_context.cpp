@@ -203,4 +203,22 @@ TEST(PlatformOSMesaContext, GetProcAddressFindsOnlyOurExports) {
   EXPECT_EQ(OSMesaGetProcAddress(nullptr), nullptr);
 }
 
+TEST(PlatformOSMesaContext, GLReportsTheBitsOfTheBoundBuffers) {
+  Released released;
+  std::vector<uint16_t> buf(4 * 4);
+  OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGB_565, 12, 3, 9, nullptr);
+  ASSERT_TRUE(OSMesaMakeCurrent(c, buf.data(), GL_UNSIGNED_SHORT_5_6_5, 4, 4));
+  const std::pair<GLenum, GLint> want[] = {{GL_RED_BITS, 5},        {GL_GREEN_BITS, 6},
+                                           {GL_BLUE_BITS, 5},       {GL_ALPHA_BITS, 0},
+                                           {GL_DEPTH_BITS, 16},     {GL_STENCIL_BITS, 8},
+                                           {GL_ACCUM_RED_BITS, 16}, {GL_ACCUM_ALPHA_BITS, 16}};
+  for (const auto& [pname, bits] : want) {
+    GLint v = -1;
+    glGetIntegerv(pname, &v);
+    EXPECT_EQ(v, bits) << std::hex << pname;
+  }
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  OSMesaDestroyContext(c);
+}
+
 }  // namespace

@@ -7,8 +7,6 @@
 #include <cstring>
 #include <vector>
 
-#include "platform/osmesa_context.hpp"
-
 namespace {
 
 constexpr int kW = 5, kH = 3;  // odd sizes: no accidental power-of-two strides
@@ -51,7 +49,7 @@ TEST_P(PlatformOSMesaFormat, ClearFillsEveryPixelWithTheFormatsBytes) {
   glClearColor(1.0f, 0.4f, 0.0f, 0.8f);
   glClear(GL_COLOR_BUFFER_BIT);
   glFinish();
-  EXPECT_EQ(c->gl.error, static_cast<GLenum>(GL_NO_ERROR));
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
   for (int p = 0; p < kW * kH; ++p)
     for (std::size_t b = 0; b < bpp; ++b)
       ASSERT_EQ(buf[p * bpp + b], k.pixel[b]) << "pixel " << p << " byte " << b;

@@ -38,13 +38,12 @@ TEST(PlatformOSMesaQueries, GetIntegervReportsTheBinding) {
   OSMesaPixelStore(OSMESA_Y_UP, 5);
   OSMesaGetIntegerv(OSMESA_Y_UP, &v);
   EXPECT_EQ(v, 1);
-  EXPECT_EQ(c->gl.error, static_cast<GLenum>(GL_NO_ERROR));
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 
   v = -7;
   OSMesaGetIntegerv(0x99, &v);
   EXPECT_EQ(v, -7);
-  EXPECT_EQ(c->gl.error, static_cast<GLenum>(GL_INVALID_ENUM));
-  c->gl.error = GL_NO_ERROR;
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
   OSMesaGetIntegerv(OSMESA_WIDTH, nullptr);  // harmless
   OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
   OSMesaDestroyContext(c);
@@ -55,11 +54,9 @@ TEST(PlatformOSMesaQueries, PixelStoreErrorsLeaveTheLayoutAlone) {
   OSMesaContext c = OSMesaCreateContext(OSMESA_RGBA, nullptr);
   ASSERT_TRUE(OSMesaMakeCurrent(c, buf.data(), GL_UNSIGNED_BYTE, 4, 4));
   OSMesaPixelStore(OSMESA_ROW_LENGTH, -1);
-  EXPECT_EQ(c->gl.error, static_cast<GLenum>(GL_INVALID_VALUE));
-  c->gl.error = GL_NO_ERROR;
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_VALUE));
   OSMesaPixelStore(0x99, 1);
-  EXPECT_EQ(c->gl.error, static_cast<GLenum>(GL_INVALID_ENUM));
-  c->gl.error = GL_NO_ERROR;
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_ENUM));
   GLint v = -1;
   OSMesaGetIntegerv(OSMESA_ROW_LENGTH, &v);
   EXPECT_EQ(v, 0);

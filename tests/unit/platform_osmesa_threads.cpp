@@ -8,8 +8,6 @@
 #include <thread>
 #include <vector>
 
-#include "platform/osmesa_context.hpp"
-
 namespace {
 
 struct ThreadResult {
@@ -28,7 +26,7 @@ void drawOn(OSMesaContext c, std::vector<uint32_t>& buf, float red, std::barrier
   }
   glFinish();
   out.sawOwnContext = OSMesaGetCurrentContext() == c;
-  out.error = c->gl.error;
+  out.error = glGetError();
   sync.arrive_and_wait();
   OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
 }

@@ -30,7 +30,8 @@ namespace softgl::platform {
 // Largest drawable side (OSMESA_MAX_WIDTH/HEIGHT); Mesa's value.
 constexpr int kMaxDrawableSize = 16384;
 
-// The GL version contexts implement; newer requested versions are refused.
+// The GL version contexts implement (GL_VERSION's, a unit test keeps them in
+// step); OSMesaCreateContextAttribs refuses newer requests.
 constexpr int kContextMajorVersion = 1;
 constexpr int kContextMinorVersion = 1;
 

@@ -8,9 +8,9 @@ namespace softgl::platform {
 namespace {
 
 // The buffer sizes we offer for a request of n bits (n >= 0): the smallest
-// supported size that holds n. Depth is stored in 16, 24 or 32 bits; stencil
-// in 8. Accumulation is stored as float, which holds at least 16 bits per
-// channel; like Mesa we report 16.
+// stored size that holds n, else the largest (Mesa too accepts any size).
+// Depth is stored in 16, 24 or 32 bits, stencil in 8. Accumulation is stored
+// as float, which holds at least 16 bits per channel; like Mesa we report 16.
 int depthBitsFor(int n) {
   return n == 0 ? 0 : n <= 16 ? 16 : n <= 24 ? 24 : 32;
 }

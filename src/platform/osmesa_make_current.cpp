@@ -32,7 +32,9 @@ bool bindBuffer(osmesa_context& ctx, void* buffer, GLenum type, BufferLayout lay
     // The ancillary buffers must match the old size again; if even that
     // fails the context no longer has a drawable.
     if (!fb.resizeAncillary()) {
+      const bool clamp = fb.color.clampFloat;  // OSMesaColorClamp outlives the drawable
       fb.color = raster::ColorBuffer{};
+      fb.color.clampFloat = clamp;
       ctx.buffer = nullptr;
       ctx.width = ctx.height = 0;
       state::bindFramebuffer(ctx.gl, nullptr);

@@ -3,6 +3,7 @@
 #include <GL/osmesa.h>
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <vector>
 
 #include "platform/osmesa_context.hpp"
@@ -218,6 +219,23 @@ TEST(PlatformOSMesaContext, GLReportsTheBitsOfTheBoundBuffers) {
     EXPECT_EQ(v, bits) << std::hex << pname;
   }
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  OSMesaDestroyContext(c);
+}
+
+TEST(PlatformOSMesaContext, TheHighestVersionAttribsAcceptIsGLVersion) {
+  Released released;
+  const int attribs[] = {OSMESA_CONTEXT_MAJOR_VERSION, softgl::platform::kContextMajorVersion,
+                         OSMESA_CONTEXT_MINOR_VERSION, softgl::platform::kContextMinorVersion, 0};
+  OSMesaContext c = OSMesaCreateContextAttribs(attribs, nullptr);
+  ASSERT_NE(c, nullptr);
+  std::vector<uint32_t> buf(4);
+  ASSERT_TRUE(OSMesaMakeCurrent(c, buf.data(), GL_UNSIGNED_BYTE, 2, 2));
+  const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  ASSERT_NE(version, nullptr);
+  int major = 0, minor = 0;
+  ASSERT_EQ(std::sscanf(version, "%d.%d", &major, &minor), 2) << version;
+  EXPECT_EQ(major, softgl::platform::kContextMajorVersion) << version;
+  EXPECT_EQ(minor, softgl::platform::kContextMinorVersion) << version;
   OSMesaDestroyContext(c);
 }
 

@@ -59,3 +59,17 @@ softgl_dropin(dropin_osmesa_glu osmesa_glu_gl.c ${SOFTGL_DROPIN_NO_GLU} 0
 # bind to libGL.so.1, OSMesa calls to libOSMesa.so.8, both loaded.
 softgl_dropin(dropin_osmesa_glu_gl osmesa_glu_gl.c ${SOFTGL_DROPIN_NO_GLU} 1
   ${SOFTGL_MESA_GL} ${SOFTGL_MESA_OSMESA} ${SOFTGL_MESA_GLU})
+
+# <GL/osmesa.h>: the same macros and prototypes as Mesa's.
+add_executable(osmesa_header_mesa osmesa_header_compat.c)
+target_compile_options(osmesa_header_mesa PRIVATE ${SOFTGL_C_WARNINGS})
+target_include_directories(osmesa_header_mesa SYSTEM PRIVATE ${SOFTGL_MESA_INCLUDE_DIR})
+target_link_libraries(osmesa_header_mesa PRIVATE ${SOFTGL_MESA_OSMESA})
+add_executable(osmesa_header_softgl osmesa_header_compat.c)
+target_compile_options(osmesa_header_softgl PRIVATE ${SOFTGL_C_WARNINGS})
+target_include_directories(osmesa_header_softgl PRIVATE ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(osmesa_header_softgl PRIVATE OSMesa)
+add_test(NAME osmesa_header_compat
+  COMMAND ${CMAKE_COMMAND} -DFIRST=$<TARGET_FILE:osmesa_header_mesa>
+          -DSECOND=$<TARGET_FILE:osmesa_header_softgl> -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_outputs.cmake)
+set_tests_properties(osmesa_header_compat PROPERTIES LABELS dropin)

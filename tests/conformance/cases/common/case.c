@@ -47,6 +47,7 @@ static void open_log(int argc, char** argv) {
   snprintf(path, sizeof path, "%s/log.txt", g.outdir);
   g.log = fopen(path, "w");
   if (!g.log) die("cannot open log.txt in the output directory");
+  setvbuf(g.log, NULL, _IOLBF, 0); /* a crashing case still leaves its log */
 }
 
 static void log_library(void) {
@@ -337,4 +338,30 @@ void case_lighting_stage(void) {
   glLightModelfv(GL_LIGHT_MODEL_AMBIENT, black);
   glLightfv(GL_LIGHT0, GL_DIFFUSE, black);
   glLightfv(GL_LIGHT0, GL_SPECULAR, black);
+}
+
+void case_test_pattern(void) {
+  float w = (float)g.w, h = (float)g.h;
+  case_pixel_projection();
+  glClearColor(0.2f, 0.2f, 0.2f, 0.5f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  static const GLfloat quad_colours[4][4] = {
+      {1, 0, 0, 1}, {0, 1, 0, 0.75f}, {0, 0, 1, 0.5f}, {1, 1, 1, 0.25f}};
+  for (int i = 0; i < 4; ++i) { /* along the bottom: tells rows and channel order apart */
+    glColor4fv(quad_colours[i]);
+    glRectf(w * (float)i / 4.0f, 0.0f, w * (float)(i + 1) / 4.0f, h / 4.0f);
+  }
+  glBegin(GL_TRIANGLES);
+  glColor4f(1, 0, 0, 1);
+  glVertex2f(w * 0.1f, h * 0.35f);
+  glColor4f(0, 1, 0, 1);
+  glVertex2f(w * 0.9f, h * 0.4f);
+  glColor4f(0, 0, 1, 1);
+  glVertex2f(w * 0.3f, h * 0.95f);
+  glEnd();
+  glColor4f(1, 1, 1, 1);
+  glBegin(GL_LINES);
+  glVertex2f(0.0f, h * 0.3f);
+  glVertex2f(w, h);
+  glEnd();
 }

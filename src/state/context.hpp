@@ -12,6 +12,7 @@
 #include "raster/framebuffer.hpp"
 #include "raster/plan.hpp"
 #include "raster/rasterizer.hpp"
+#include "state/attrib_frame.hpp"
 #include "state/display_list.hpp"
 #include "state/gl_types.hpp"
 #include "state/state_groups.hpp"
@@ -20,9 +21,9 @@ namespace softgl::state {
 
 // What the drawable offers, fixed at context creation.
 struct ContextConfig {
-  int depthBits = 24;    // 0, 16, 24 or 32
-  int stencilBits = 8;   // 0 or 8
-  int accumBits = 0;     // per channel; 0 = none
+  int depthBits = 24;   // 0, 16, 24 or 32
+  int stencilBits = 8;  // 0 or 8
+  int accumBits = 0;    // per channel; 0 = none
   bool doubleBuffer = false;
 };
 
@@ -32,7 +33,7 @@ enum Dirty : uint32_t {
   kDirtyLighting = 1u << 1,
   kDirtyPrimitive = 1u << 2,  // shade model, cull, polygon mode/offset, point/line
   kDirtyViewport = 1u << 3,
-  kDirtyFragment = 1u << 4,   // scissor, depth, masks
+  kDirtyFragment = 1u << 4,  // scissor, depth, masks
   kDirtyFramebuffer = 1u << 5,
   kDirtyAll = 0xFFFFFFFFu,
 };
@@ -68,6 +69,7 @@ class Context {
   ArrayState arrays;
   PixelStoreState pixelStore;
   ListState lists;
+  std::vector<AttribFrame> attribStack;  // glPushAttrib, at most kMaxAttribStackDepth
 
   // --- Begin/End ------------------------------------------------------------
   bool insideBeginEnd = false;
@@ -79,7 +81,7 @@ class Context {
   raster::Framebuffer* framebuffer = nullptr;
   bool viewportInitialized = false;  // first MakeCurrent sets viewport/scissor
   uint32_t dirty = kDirtyAll;
-  pipeline::VertexPlan vertexPlan;     // valid after validate()
+  pipeline::VertexPlan vertexPlan;  // valid after validate()
   raster::PrimitivePlan primitivePlan;
   raster::FragmentPlan fragmentPlan;
   pipeline::Pipeline pipeline;

@@ -5,6 +5,49 @@
 
 namespace softgl::state {
 
+namespace {
+
+constexpr GLenum kCapabilities[] = {
+    GL_LIGHTING,
+    GL_COLOR_MATERIAL,
+    GL_NORMALIZE,
+    GL_RESCALE_NORMAL,
+    GL_CULL_FACE,
+    GL_POLYGON_OFFSET_FILL,
+    GL_POLYGON_OFFSET_LINE,
+    GL_POLYGON_OFFSET_POINT,
+    GL_LINE_STIPPLE,
+    GL_POLYGON_STIPPLE,
+    GL_DEPTH_TEST,
+    GL_SCISSOR_TEST,
+    GL_STENCIL_TEST,
+    GL_DITHER,
+    GL_POINT_SMOOTH,
+    GL_LINE_SMOOTH,
+    GL_POLYGON_SMOOTH,
+    GL_LIGHT0,
+    GL_LIGHT1,
+    GL_LIGHT2,
+    GL_LIGHT3,
+    GL_LIGHT4,
+    GL_LIGHT5,
+    GL_LIGHT6,
+    GL_LIGHT7,
+    GL_CLIP_PLANE0,
+    GL_CLIP_PLANE1,
+    GL_CLIP_PLANE2,
+    GL_CLIP_PLANE3,
+    GL_CLIP_PLANE4,
+    GL_CLIP_PLANE5,
+};
+static_assert(kMaxLights == 8 && kMaxClipPlanes == 6, "kCapabilities lists each light and plane");
+
+}  // namespace
+
+std::span<const GLenum> enableCapabilities() {
+  return kCapabilities;
+}
+
 std::optional<EnableSlot> enableSlot(Context& ctx, GLenum cap) {
   if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + static_cast<GLenum>(kMaxLights))
     return EnableSlot{&ctx.lighting.lights[cap - GL_LIGHT0].enabled, kDirtyLighting};

@@ -10,6 +10,7 @@
 // GL_INVALID_ENUM.
 #include <cstdint>
 #include <optional>
+#include <span>
 
 #include "state/context.hpp"
 
@@ -26,6 +27,9 @@ std::optional<EnableSlot> enableSlot(Context& ctx, GLenum cap);
 
 // glIsEnabled's answer for the server-side capabilities; nullopt if unknown.
 std::optional<bool> isEnabled(Context& ctx, GLenum cap);
+
+// Every capability in the table, for GL_ENABLE_BIT.
+std::span<const GLenum> enableCapabilities();
 
 // glEnable / glDisable with their errors (INVALID_ENUM, INVALID_OPERATION
 // inside Begin/End).

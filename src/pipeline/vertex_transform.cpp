@@ -6,7 +6,8 @@ namespace softgl::pipeline {
 
 namespace {
 
-bool finite4(const glm::dvec4& v) {
+template <class V>
+bool finite4(const V& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
 }
 
@@ -24,15 +25,20 @@ void transformVertices(const VertexPlan& plan, const VertexBatch& batch, bool ne
   const std::size_t n = batch.size();
   out.clip.resize(n);
   out.outcode.resize(n);
-  const glm::dmat4 mv(plan.modelview);
-  const glm::dmat4 proj(plan.projection);
+  // Clip coordinates in float with the combined matrix, as Mesa's drivers
+  // compute them, so that vertices exactly on a clip plane (a point at the
+  // edge of glOrtho's volume) fall on the same side. Where float overflows
+  // (object coordinates near 1e38), the double product takes over.
+  const glm::mat4 mvp = plan.projection * plan.modelview;
+  const glm::dmat4 mvpD = glm::dmat4(plan.projection) * glm::dmat4(plan.modelview);
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::vec4 c = mvp * batch.position[i];
+    out.clip[i] = finite4(c) ? glm::dvec4(c) : mvpD * glm::dvec4(batch.position[i]);
+  }
   if (needEye) {
+    const glm::dmat4 mv(plan.modelview);
     out.eye.resize(n);
     for (std::size_t i = 0; i < n; ++i) out.eye[i] = mv * glm::dvec4(batch.position[i]);
-    for (std::size_t i = 0; i < n; ++i) out.clip[i] = proj * out.eye[i];
-  } else {
-    const glm::dmat4 mvp = proj * mv;
-    for (std::size_t i = 0; i < n; ++i) out.clip[i] = mvp * glm::dvec4(batch.position[i]);
   }
   for (std::size_t i = 0; i < n; ++i) out.outcode[i] = frustumOutcode(out.clip[i]);
 

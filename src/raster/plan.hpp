@@ -20,6 +20,10 @@ struct FragmentPlan {
   CompareFunc depthFunc = CompareFunc::Less;
   bool depthWrite = true;  // glDepthMask; only matters when depthTest is on
   std::array<bool, 4> colorMask{true, true, true, true};
+  // Colour sum (GL 1.5 §3.9): add the secondary colour (kSecondaryR..B,
+  // interpolated) to the primary RGB and clamp to [0,1], before fog. On when
+  // lighting with GL_SEPARATE_SPECULAR_COLOR (the only secondary source yet).
+  bool colorSum = false;
   // Later issues add: alpha test, stencil, blend, logic op, fog, texture units.
 };
 

@@ -66,6 +66,11 @@ glm::mat3 normalMatrixOf(const glm::dmat4& modelview) {
 
 namespace {
 
+// The secondary colour is non-zero only from lighting with separate specular.
+bool colorSumOn(const Context& ctx) {
+  return ctx.lighting.enabled && ctx.lighting.colorControl == GL_SEPARATE_SPECULAR_COLOR;
+}
+
 void buildTransform(Context& ctx, pipeline::VertexPlan& vp) {
   const TransformState& t = ctx.transform;
   vp.modelview = glm::mat4(t.modelview.top());
@@ -143,7 +148,9 @@ void buildPrimitive(Context& ctx, pipeline::VertexPlan& vp, raster::PrimitivePla
     pp.polygonStipplePattern[row] =
         uint32_t{b[0]} << 24 | uint32_t{b[1]} << 16 | uint32_t{b[2]} << 8 | uint32_t{b[3]};
   }
-  pp.varyingCount = 4;  // primary colour; texture and fog slots come with their issues
+  // Primary colour, plus the secondary colour when the colour sum reads it;
+  // texture and fog slots come with their issues.
+  pp.varyingCount = colorSumOn(ctx) ? raster::kSecondaryB + 1 : raster::kColorA + 1;
 }
 
 void buildViewport(Context& ctx, pipeline::VertexPlan& vp) {
@@ -164,14 +171,18 @@ void buildFragment(Context& ctx, raster::FragmentPlan& fp) {
   fp.depthFunc = compareFuncOf(ctx.depth.func);
   fp.depthWrite = ctx.depth.mask;
   fp.colorMask = ctx.colorBuffer.colorMask;
+  fp.colorSum = colorSumOn(ctx);
   if (ctx.colorBuffer.drawBuffer == GL_NONE) fp.colorMask = {false, false, false, false};
 }
 
 }  // namespace
 
 void validate(Context& ctx) {
-  const uint32_t d = ctx.dirty;
+  uint32_t d = ctx.dirty;
   if (!d) return;
+  // Lighting decides the colour sum, which the raster plans carry.
+  if ((d & kDirtyLighting) && colorSumOn(ctx) != ctx.fragmentPlan.colorSum)
+    d |= kDirtyPrimitive | kDirtyFragment;
   pipeline::VertexPlan& vp = ctx.vertexPlan;
   if (d & kDirtyTransform) buildTransform(ctx, vp);
   if (d & kDirtyLighting) buildLighting(ctx, vp);

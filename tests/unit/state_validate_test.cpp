@@ -125,6 +125,23 @@ TEST(StateValidate, PrimitiveAndFragmentPlans) {
   EXPECT_EQ(fp.scissor.h, 4);
 }
 
+TEST(StateValidate, SeparateSpecularTurnsOnTheColourSum) {
+  Context ctx({});
+  lightModeli(ctx, GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+  validate(ctx);
+  EXPECT_FALSE(ctx.fragmentPlan.colorSum);  // lighting is off: no secondary colour
+  EXPECT_EQ(ctx.primitivePlan.varyingCount, raster::kColorA + 1);
+  setEnabled(ctx, GL_LIGHTING, true);
+  validate(ctx);
+  EXPECT_TRUE(ctx.vertexPlan.separateSpecular);
+  EXPECT_TRUE(ctx.fragmentPlan.colorSum);
+  EXPECT_EQ(ctx.primitivePlan.varyingCount, raster::kSecondaryB + 1);
+  lightModeli(ctx, GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
+  validate(ctx);
+  EXPECT_FALSE(ctx.fragmentPlan.colorSum);
+  EXPECT_EQ(ctx.primitivePlan.varyingCount, raster::kColorA + 1);
+}
+
 TEST(StateValidate, RebuildsOnlyWhatIsDirty) {
   Context ctx({});
   validate(ctx);

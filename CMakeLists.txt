@@ -70,6 +70,8 @@ function(softgl_filter target soversion)
 endfunction()
 softgl_filter(OSMesa 8 gl OSMesa)
 softgl_filter(GL 1 gl)
+# glvnd's name for the GL API without GLX: Debian's libGLU.so.1 links it.
+softgl_filter(OpenGL 0 gl)
 
 # --- libGLU.so.1: GLU on top of the public GL API ------------------------------
 file(GLOB SOFTGL_GLU_SOURCES CONFIGURE_DEPENDS src/glu/*.cpp)

@@ -4,7 +4,7 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(SOFTGL_INSTALL_TARGETS softgl OSMesa GL)
+set(SOFTGL_INSTALL_TARGETS softgl OSMesa GL OpenGL)
 if(TARGET GLU)
   list(APPEND SOFTGL_INSTALL_TARGETS GLU)
 endif()

@@ -1,4 +1,4 @@
-// The span stages: polygon stipple, depth test, colour mask and write.
+// The span stages: polygon stipple, depth test, colour sum, colour mask and write.
 #include "raster/fragment_stages.hpp"
 
 #include <algorithm>
@@ -14,6 +14,17 @@ void polygonStippleStage(FragmentContext& ctx, Span& s) {
   for (int i = 0; i < s.count; ++i) {
     const unsigned bit = 31u - static_cast<unsigned>((s.x + i) & 31);
     s.live[i] = static_cast<uint8_t>(s.live[i] & ((row >> bit) & 1u));
+  }
+}
+
+// GL 1.5 §3.9: with the colour sum on, the secondary RGB is added to the
+// primary colour and the sum clamped to [0,1]. It only changes colour, so it
+// runs after the depth test, on the fragments that survived.
+void colorSumStage(FragmentContext&, Span& s) {
+  for (int c = 0; c < 3; ++c) {
+    float* primary = s.var[kColorR + c];
+    const float* secondary = s.var[kSecondaryR + c];
+    for (int i = 0; i < s.count; ++i) primary[i] = std::min(primary[i] + secondary[i], 1.0f);
   }
 }
 
@@ -124,6 +135,7 @@ FragmentChain buildFragmentChain(const FragmentPlan& frag, const Framebuffer& fb
   if (chainNeedsDepth(frag, fb))
     chain.add(frag.depthWrite ? depthStageFor<true>(frag.depthFunc)
                               : depthStageFor<false>(frag.depthFunc));
+  if (frag.colorSum) chain.add(&colorSumStage);
   chain.add(colorWriteFor(fb.color, frag.colorMask));
   return chain;
 }

@@ -6,12 +6,14 @@ images and logs, judges the result against expectations.txt and writes the repor
   run.py --config ... --case lighting/diffuse                   # one case (what ctest runs)
   run.py --config ... --report-only                             # report from stored results
   run.py --config ... --filter 'lighting/.*' --jobs 2
+  run.py --config ... --promote        # record the cases that now do better than recorded
 
 Exit status: 0 when every case matches its recorded status, 1 otherwise, 77 (skip) when Mesa's
 libOSMesa is missing. Standard library only. See README.md for the tolerance model.
 """
 import argparse
 import concurrent.futures
+import hashlib
 import json
 import os
 import re
@@ -44,8 +46,30 @@ def base_env():
     return env
 
 
+def reference_key(cfg, binary, extra_env):
+    """What a Mesa run's output depends on: the binary, Mesa's library and the driver."""
+    h = hashlib.sha256()
+    with open(binary, "rb") as f:
+        h.update(f.read())
+    st = os.stat(os.path.realpath(cfg["mesa_osmesa"]))
+    h.update(f"{st.st_size} {st.st_mtime_ns} {sorted(extra_env.items())}".encode())
+    return h.hexdigest()
+
+
+def cached_run(run_dir, key):
+    try:
+        with open(os.path.join(run_dir, "run.json"), encoding="utf-8") as f:
+            stored = json.load(f)
+    except (OSError, ValueError):
+        return None
+    if stored.get("key") != key:
+        return None
+    return stored
+
+
 def run_one(cfg, case, impl, kind, extra_env, run_dir):
-    """Runs one binary of a case; returns the run's facts (or its failure)."""
+    """Runs one binary of a case; returns the run's facts (or its failure). Mesa's runs are
+    reused from an earlier run with the same binary and library (--no-cache runs them)."""
     out = {"impl": impl}
     binary = case.get(kind) or ""
     if not binary:
@@ -55,23 +79,35 @@ def run_one(cfg, case, impl, kind, extra_env, run_dir):
     if not os.path.exists(binary):
         out["error"] = f"binary missing: {binary} (build target conformance_cases)"
         return out
-    shutil.rmtree(run_dir, ignore_errors=True)
-    os.makedirs(run_dir)
-    env = base_env()
-    for key, value in extra_env.items():
-        env[key] = value if value is not None else cfg["ours_lib_dir"]
-    start = time.monotonic()
-    try:
-        proc = subprocess.run([binary, run_dir], env=env, capture_output=True,
-                              timeout=RUN_TIMEOUT_S)
-    except subprocess.TimeoutExpired:
-        out["error"] = f"timed out after {RUN_TIMEOUT_S} s"
-        return out
-    out["wall_ms"] = (time.monotonic() - start) * 1e3
-    if proc.returncode != 0:
-        tail = proc.stderr.decode(errors="replace").strip().splitlines()[-3:]
-        out["error"] = f"exit status {proc.returncode}: " + " | ".join(tail)
-        return out
+    key = reference_key(cfg, binary, extra_env) if impl in MESA_DRIVERS else None
+    stored = cached_run(run_dir, key) if key and cfg.get("use_cache") else None
+    if stored:
+        out.update(wall_ms=stored["wall_ms"], cached=True)
+        if stored.get("error"):
+            out["error"] = stored["error"]
+            return out
+    else:
+        shutil.rmtree(run_dir, ignore_errors=True)
+        os.makedirs(run_dir)
+        env = base_env()
+        for name, value in extra_env.items():
+            env[name] = value if value is not None else cfg["ours_lib_dir"]
+        start = time.monotonic()
+        try:
+            proc = subprocess.run([binary, run_dir], env=env, capture_output=True,
+                                  timeout=RUN_TIMEOUT_S)
+            out["wall_ms"] = (time.monotonic() - start) * 1e3
+            if proc.returncode != 0:
+                tail = proc.stderr.decode(errors="replace").strip().splitlines()[-3:]
+                out["error"] = f"exit status {proc.returncode}: " + " | ".join(tail)
+        except subprocess.TimeoutExpired:
+            out["error"] = f"timed out after {RUN_TIMEOUT_S} s"
+        if key:
+            with open(os.path.join(run_dir, "run.json"), "w", encoding="utf-8") as f:
+                json.dump({"key": key, "wall_ms": out.get("wall_ms"),
+                           "error": out.get("error")}, f)
+        if out.get("error"):
+            return out
     try:
         meta, lines = logs.read_log(os.path.join(run_dir, "log.txt"))
         out["image"] = images.read_pam(os.path.join(run_dir, "image.pam"))
@@ -131,7 +167,7 @@ def run_case(cfg, case, recorded, tolerances):
     res = {"id": cid, "category": cid.split("/")[0], "notes": [], "limits": limits,
            "tolerance_reason": tol[1] if tol else "", "runs": {}, "vs": {}}
     for impl, run in runs.items():
-        res["runs"][impl] = {k: run.get(k) for k in ("wall_ms", "draw_ms", "error")}
+        res["runs"][impl] = {k: run.get(k) for k in ("wall_ms", "draw_ms", "error", "cached")}
         if "meta" in run:
             res["runs"][impl]["library"] = run["meta"].get("library")
             res["runs"][impl]["renderer"] = run["meta"].get("GL_RENDERER")
@@ -225,9 +261,14 @@ def main():
     ap.add_argument("--filter", help="regular expression on case ids")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--report-only", action="store_true")
+    ap.add_argument("--promote", action="store_true",
+                    help="record the cases that did better than expectations.txt says")
+    ap.add_argument("--no-cache", action="store_true",
+                    help="run Mesa again even where its output for this binary is stored")
     args = ap.parse_args()
     with open(args.config, encoding="utf-8") as f:
         cfg = json.load(f)
+    cfg["use_cache"] = not args.no_cache
     if not cfg["mesa_osmesa"] or not os.path.exists(cfg["mesa_osmesa"]):
         print("SKIP: Mesa's libOSMesa.so.8 was not found (Debian: libosmesa6-dev); the "
               "conformance cases need it as their reference and did not run.")
@@ -275,6 +316,10 @@ def main():
         if tty:
             sys.stderr.write("\n")
     results.sort(key=lambda r: r["id"])
+    if args.promote:
+        for cid in expectations.promote(os.path.join(src, "expectations.txt"), results):
+            print(f"promoted {cid}")
+            next(r for r in results if r["id"] == cid)["judgement"] = "ok"
     summary = report.write(cfg, results, len(cases))
     for res in results:
         if res["judgement"] != "ok":

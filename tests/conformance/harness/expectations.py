@@ -56,3 +56,26 @@ def judge(recorded, got):
     if RANK[got] > RANK[recorded]:
         return "promote me"
     return "ok"
+
+
+def promote(path, results):
+    """Rewrites `path` so that every case that did better than recorded is recorded at its new
+    status (an exact case's line goes away). Never lowers a status: regressions need a person
+    and a reason. Returns the promoted case ids."""
+    better = {r["id"]: r["verdict"] for r in results if r["judgement"] == "promote me"}
+    if not better:
+        return []
+    out = []
+    with open(path, encoding="utf-8") as f:
+        for line in f.read().splitlines():
+            parts = line.split(None, 2)
+            if parts and not line.lstrip().startswith("#") and parts[0] in better:
+                status = better[parts[0]]
+                if status == "exact":
+                    continue
+                reason = parts[2] if len(parts) > 2 else ""
+                line = f"{parts[0]:<40} {status:<10} {reason}"
+            out.append(line)
+    with open(path, "w", encoding="utf-8") as f:
+        f.write("\n".join(out) + "\n")
+    return sorted(better)

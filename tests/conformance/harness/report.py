@@ -57,6 +57,7 @@ def _row(res):
     timing = "<br>".join(
         f"{impl}: {_fmt_ms(runs.get(impl, {}).get('wall_ms'))} ms "
         f"(draw {_fmt_ms(runs.get(impl, {}).get('draw_ms'))})"
+        + (" stored" if runs.get(impl, {}).get("cached") else "")
         for impl in ("softpipe", "llvmpipe", "ours"))
     notes = "".join(f"<li>{e(n)}</li>" for n in res["notes"])
     if res.get("recorded_reason"):

@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   log_error("glNormalPointer(GL_UNSIGNED_INT)");
   glDrawArrays(GL_TRIANGLES, 0, -1);
   log_error("glDrawArrays(count -1)");
-  glDrawArrays(GL_POLYGON + 1, 0, 3);
+  glDrawArrays(0x1234, 0, 3); /* not GL_POLYGON + 1: that is GL_LINES_ADJACENCY in GL 3.2 */
   log_error("glDrawArrays(bad mode)");
   glEnableClientState(GL_LIGHTING);
   log_error("glEnableClientState(GL_LIGHTING)");

@@ -359,9 +359,4 @@ void case_test_pattern(void) {
   glColor4f(0, 0, 1, 1);
   glVertex2f(w * 0.3f, h * 0.95f);
   glEnd();
-  glColor4f(1, 1, 1, 1);
-  glBegin(GL_LINES);
-  glVertex2f(0.0f, h * 0.3f);
-  glVertex2f(w, h);
-  glEnd();
 }

@@ -64,8 +64,9 @@ void case_pixel_projection(void);
 /* glOrtho(-1.2, 1.2, -1.2, 1.2, -2, 2): a unit sphere or grid fills the view, +z faces the
  * viewer (window depth 0.5 - z / 4). */
 void case_unit_projection(void);
-/* A fixed picture for buffer-format cases: quads of primary colours, a smooth triangle and a
- * white line, in pixel coordinates of the current buffer, over a dark grey clear. */
+/* A fixed picture for buffer-format cases: quads of primary colours and a smooth triangle, in
+ * pixel coordinates of the current buffer, over a dark grey clear. (No lines: the Mesa drivers
+ * rasterize lines differently, which would blur what these cases are about.) */
 void case_test_pattern(void);
 /* The lighting cases' stage: unit projection, colour and depth cleared, depth test on,
  * lighting and GL_LIGHT0 on, and every contribution switched off (global ambient, light 0's

@@ -22,8 +22,8 @@ int main(int argc, char** argv) {
   GLint v;
   glGetIntegerv(GL_SHADE_MODEL, &v);
   log_int("GL_SHADE_MODEL", v);
-  glBegin(GL_POLYGON + 1);
-  log_error("glBegin(GL_POLYGON + 1)");
+  glBegin(0x1234); /* not GL_POLYGON + 1: that is GL_LINES_ADJACENCY in GL 3.2 */
+  log_error("glBegin(0x1234)");
   glBegin(GL_TRIANGLES); /* colour, normal and vertex are allowed */
   glColor3f(1, 1, 1);
   glNormal3f(0, 0, 1);

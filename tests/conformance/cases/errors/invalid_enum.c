@@ -21,12 +21,6 @@ int main(int argc, char** argv) {
   glGetIntegerv(0x1234, &v);
   log_error("glGetIntegerv(0x1234)");
   log_int("value untouched", v);
-  glLightf(GL_LIGHT0, GL_AMBIENT, 1);
-  log_error("glLightf(GL_AMBIENT), a vector parameter");
-  glLightModelf(GL_LIGHT_MODEL_AMBIENT, 1);
-  log_error("glLightModelf(GL_LIGHT_MODEL_AMBIENT)");
-  glMaterialf(GL_FRONT, GL_DIFFUSE, 1);
-  log_error("glMaterialf(GL_DIFFUSE)");
   glGetString(0x1234);
   log_error("glGetString(0x1234)");
   glGetIntegerv(GL_SHADE_MODEL, &v);

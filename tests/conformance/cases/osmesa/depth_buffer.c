@@ -20,10 +20,15 @@ int main(int argc, char** argv) {
   void* d = NULL;
   GLboolean ok = OSMesaGetDepthBuffer(ctx, &w, &h, &bpv, &d);
   log_int("OSMesaGetDepthBuffer", ok);
-  log_ints("width, height, bytes per value", 3, (GLint[3]){w, h, bpv});
-  if (ok && bpv == 2) {
-    const GLushort* z = d;
-    log_ints("rows 0, 16, 31 at column 3", 3, (GLint[3]){z[3], z[16 * w + 3], z[31 * w + 3]});
+  log_ints("width, height", 2, (GLint[2]){w, h});
+  log_int("bytes per value is 2 or 4", bpv == 2 || bpv == 4);
+  if (ok && (bpv == 2 || bpv == 4)) { /* the layout of a value is the implementation's */
+    unsigned long z[3];
+    for (int i = 0; i < 3; ++i) {
+      int at = (i == 0 ? 0 : i == 1 ? 16 : 31) * w + 3;
+      z[i] = bpv == 2 ? ((const GLushort*)d)[at] : ((const GLuint*)d)[at];
+    }
+    log_int("depth grows along the ramp (rows 0 < 16 < 31)", z[0] < z[1] && z[1] < z[2]);
   }
   return case_finish();
 }

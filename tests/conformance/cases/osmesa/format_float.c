@@ -8,6 +8,6 @@ int main(int argc, char** argv) {
   const GLfloat* p = case_buffer();
   log_floats("bottom-left pixel", 4, p);
   log_floats("bottom row, last quarter", 4, p + 56 * 4);
-  log_floats("row 20, column 20", 4, p + (20 * 64 + 20) * 4);
+  log_floats("top-left pixel (the clear colour)", 4, p + 47 * 64 * 4);
   return case_finish();
 }

@@ -5,7 +5,7 @@
 int main(int argc, char** argv) {
   case_init_ext(argc, argv, 8, 8, OSMESA_RGBA, GL_UNSIGNED_BYTE, 0, 0, 0);
   GLubyte buf[64];
-  glReadPixels(0, 0, 1, 1, GL_RGBA + 100, GL_UNSIGNED_BYTE, buf);
+  glReadPixels(0, 0, 1, 1, GL_TRIANGLES, GL_UNSIGNED_BYTE, buf);
   log_error("bad format");
   glReadPixels(0, 0, 1, 1, GL_RGBA, GL_RGBA, buf);
   log_error("bad type");

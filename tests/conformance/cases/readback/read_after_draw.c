@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   GLubyte r[32];
   for (int i = 0; i < 32; ++i) r[i] = row[i * 4];
   log_bytes("red along row 1", 32, r);
+  glFinish(); /* the user's buffer holds the image after glFinish */
   const GLubyte* buf = case_buffer();
   int same = 1;
   for (int i = 0; i < 32 * 4; ++i) same &= buf[32 * 4 + i] == row[i];

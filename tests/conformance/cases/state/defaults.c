@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
     log_int("enum", (GLint)ints[k]);
     log_int("  value", i[0]);
   }
+  log_error("after the integer queries");
   glGetIntegerv(GL_POLYGON_MODE, i);
   log_ints("GL_POLYGON_MODE", 2, i);
   glGetIntegerv(GL_VIEWPORT, i);
@@ -50,14 +51,16 @@ int main(int argc, char** argv) {
   log_floats("GL_LIGHT3 spot direction", 3, f);
   glGetMaterialfv(GL_FRONT, GL_AMBIENT, f);
   log_floats("material ambient", 4, f);
+  log_error("after the vector queries");
   static const GLenum caps[] = {
       GL_DITHER,         GL_DEPTH_TEST,     GL_LIGHTING,     GL_CULL_FACE,
       GL_NORMALIZE,      GL_SCISSOR_TEST,   GL_LINE_STIPPLE, GL_POLYGON_STIPPLE,
       GL_COLOR_MATERIAL, GL_CLIP_PLANE0,    GL_LIGHT0,       GL_POLYGON_OFFSET_FILL,
       GL_VERTEX_ARRAY,   GL_RESCALE_NORMAL, GL_POINT_SMOOTH, GL_BLEND};
   for (unsigned k = 0; k < sizeof caps / sizeof caps[0]; ++k) {
-    log_int("enabled?", (GLint)caps[k]);
+    log_int("glIsEnabled", (GLint)caps[k]);
     log_int("  ", glIsEnabled(caps[k]));
+    log_error("  glIsEnabled");
   }
   return case_finish();
 }

@@ -111,9 +111,14 @@ ${CONF_JSON_CASES}  ]
 add_custom_target(conformance_cases DEPENDS ${CONF_ALL_TARGETS})
 add_custom_target(conformance_mesa_cases DEPENDS ${CONF_MESA_TARGETS})
 # The whole suite, two workers, report in build/conformance/report.html.
+# The Mesa-built GLU cases run on ours pick up our libGLU.so.1 and libGL.so.1 from build/lib.
+set(CONF_OURS_LIBS OSMesa GL)
+if(TARGET GLU)
+  list(APPEND CONF_OURS_LIBS GLU)
+endif()
 add_custom_target(conformance_report
   COMMAND ${Python3_EXECUTABLE} ${CONF_RUNNER} --config ${CONF_OUT}/config.json --jobs 2
-  DEPENDS conformance_cases OSMesa USES_TERMINAL
+  DEPENDS conformance_cases ${CONF_OURS_LIBS} USES_TERMINAL
   COMMENT "Conformance suite against Mesa softpipe and llvmpipe")
 # Under ctest the cases store their results; this last step only writes the report.
 add_test(NAME conformance.report

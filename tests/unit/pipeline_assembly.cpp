@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <ostream>
+
 #include "pipeline/assembly.hpp"
 #include "pipeline/primitive_output.hpp"
 #include "pipeline_test_support.hpp"
@@ -52,6 +54,11 @@ struct ProvokingCase {
   std::vector<int> expected;  // colour of the first vertex of each primitive sent
   bool strip;                 // vertices from zigzag(), else circle()
 };
+
+// A stable, readable name for ctest (the default prints the vector's heap address).
+void PrintTo(const ProvokingCase& c, std::ostream* os) {
+  *os << "primitive " << static_cast<int>(c.prim) << ", " << c.count << " vertices";
+}
 
 class PipelineProvoking : public ::testing::TestWithParam<ProvokingCase> {};
 

@@ -3,6 +3,8 @@
 #include <GL/osmesa.h>
 #include <gtest/gtest.h>
 
+#include <ostream>
+
 #include <cstdint>
 #include <cstring>
 #include <vector>
@@ -16,6 +18,11 @@ struct FormatCase {
   GLenum format, type;
   std::vector<uint8_t> pixel;  // expected bytes of one pixel after the clear
 };
+
+// Keeps ctest's test names short: gtest would otherwise print the raw bytes.
+void PrintTo(const FormatCase& c, std::ostream* os) {
+  *os << c.name;
+}
 
 // Clear colour (1, 0.4, 0, 0.8): every channel distinct, 0.4 * 255 = 102 exactly.
 std::vector<FormatCase> formatCases() {

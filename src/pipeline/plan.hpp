@@ -8,6 +8,8 @@
 
 #include <glm/glm.hpp>
 
+#include "pipeline/fog_plan.hpp"
+#include "pipeline/texcoord_plan.hpp"
 #include "pipeline/vertex_batch.hpp"
 
 namespace softgl::pipeline {
@@ -59,6 +61,9 @@ struct VertexPlan {
   bool offsetPoint = false, offsetLine = false, offsetFill = false;
   float offsetFactor = 0, offsetUnits = 0;
   int depthBits = 24;  // resolution r = 1 / 2^depthBits for polygon offset units
+
+  TexCoordPlan texcoord;  // texgen and texture matrices of the live units (issue 4)
+  FogPlan fog;            // fog coordinate source and per-vertex fog (issue 5)
 
   // Viewport and depth range.
   int viewportX = 0, viewportY = 0, viewportW = 0, viewportH = 0;

@@ -5,6 +5,7 @@
 
 #include "raster/color_format.hpp"
 #include "raster/framebuffer_access.hpp"
+#include "raster/texture_stages.hpp"
 
 namespace softgl::raster {
 namespace {
@@ -131,6 +132,7 @@ FragmentChain buildFragmentChain(const FragmentPlan& frag, const Framebuffer& fb
                                  const ChainOptions& opts) {
   FragmentChain chain;
   if (opts.polygonStipple) chain.add(&polygonStippleStage);
+  if (frag.texture.liveUnits) appendTextureStages(chain, frag.texture);
   // GL: with no depth buffer the depth test always passes and nothing is written.
   if (chainNeedsDepth(frag, fb))
     chain.add(frag.depthWrite ? depthStageFor<true>(frag.depthFunc)

@@ -5,6 +5,9 @@
 #include <array>
 #include <cstdint>
 
+#include "raster/fragment_ops_plan.hpp"
+#include "raster/texture_plan.hpp"
+
 namespace softgl::raster {
 
 enum class CompareFunc : uint8_t { Never, Less, Equal, LEqual, Greater, NotEqual, GEqual, Always };
@@ -24,7 +27,8 @@ struct FragmentPlan {
   // interpolated) to the primary RGB and clamp to [0,1], before fog. On when
   // lighting with GL_SEPARATE_SPECULAR_COLOR (the only secondary source yet).
   bool colorSum = false;
-  // Later issues add: alpha test, stencil, blend, logic op, fog, texture units.
+  TexturePlan texture;  // sampling and environment per live unit (issue 4)
+  FragmentOpsPlan ops;  // fog, alpha, stencil, blend, logic op, dither (issue 5)
 };
 
 struct PrimitivePlan {

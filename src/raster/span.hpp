@@ -19,6 +19,9 @@ struct Span {
   alignas(32) uint32_t z[kMax];    // depth, quantized to the depth buffer's bits
   alignas(32) float w[kMax];       // scratch: 1/q for perspective division
   alignas(32) float var[kVaryingCount][kMax];
+  // Filtered texel (R,G,B,A) of each live texture unit, written by the
+  // sampling stage and read by the environment stage (issue 4).
+  alignas(32) float texel[4][4][kMax];
 };
 
 // What the span stages read; copied from the plan in Rasterizer::begin().
@@ -32,7 +35,7 @@ using SpanStage = void (*)(FragmentContext&, Span&);
 
 // The fragment stages of one plan, in GL order. Built once per begin().
 struct FragmentChain {
-  std::array<SpanStage, 8> stages{};
+  std::array<SpanStage, 24> stages{};
   int count = 0;
   void add(SpanStage s) { stages[static_cast<std::size_t>(count++)] = s; }
   void run(FragmentContext& ctx, Span& span) const {

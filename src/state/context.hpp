@@ -13,9 +13,15 @@
 #include "raster/plan.hpp"
 #include "raster/rasterizer.hpp"
 #include "state/attrib_frame.hpp"
+#include "state/buffer_object_state.hpp"
 #include "state/display_list.hpp"
+#include "state/evaluator_state.hpp"
+#include "state/fragment_ops_state.hpp"
 #include "state/gl_types.hpp"
+#include "state/pixel_state.hpp"
+#include "state/select_feedback_state.hpp"
 #include "state/state_groups.hpp"
+#include "state/texture_state.hpp"
 
 namespace softgl::state {
 
@@ -35,6 +41,7 @@ enum Dirty : uint32_t {
   kDirtyViewport = 1u << 3,
   kDirtyFragment = 1u << 4,  // scissor, depth, masks
   kDirtyFramebuffer = 1u << 5,
+  kDirtyTexture = 1u << 6,  // texture objects, bindings, unit enables, env, texgen
   kDirtyAll = 0xFFFFFFFFu,
 };
 
@@ -70,6 +77,13 @@ class Context {
   PixelStoreState pixelStore;
   ListState lists;
   std::vector<AttribFrame> attribStack;  // glPushAttrib, at most kMaxAttribStackDepth
+  // Each area below has its own header and owner (see the header comments).
+  TextureState texture;
+  FragmentOpsState fragmentOps;
+  PixelState pixel;
+  SelectFeedbackState selectFeedback;
+  EvaluatorState evaluators;
+  BufferObjectState buffers;
 
   // --- Begin/End ------------------------------------------------------------
   bool insideBeginEnd = false;

@@ -189,10 +189,12 @@ void validate(Context& ctx) {
   if (d & kDirtyPrimitive) buildPrimitive(ctx, vp, ctx.primitivePlan);
   if (d & kDirtyViewport) buildViewport(ctx, vp);
   if (d & (kDirtyFragment | kDirtyFramebuffer)) buildFragment(ctx, ctx.fragmentPlan);
+  if (d & (kDirtyTexture | kDirtyTransform)) buildTexturePlans(ctx, vp, ctx.fragmentPlan);
+  if (d & (kDirtyFragment | kDirtyFramebuffer)) buildFragmentOps(ctx, vp, ctx.fragmentPlan);
   if (d & kDirtyFramebuffer) vp.depthBits = ctx.framebuffer ? ctx.framebuffer->depth.bits : 0;
   ctx.dirty = 0;
   if (ctx.framebuffer) {
-    if (d & (kDirtyPrimitive | kDirtyFragment | kDirtyFramebuffer))
+    if (d & (kDirtyPrimitive | kDirtyFragment | kDirtyFramebuffer | kDirtyTexture))
       ctx.rasterizer.begin(ctx.primitivePlan, ctx.fragmentPlan, *ctx.framebuffer);
   } else {
     ctx.dirty = kDirtyFramebuffer;  // the rasterizer still needs begin() once bound

@@ -8,3 +8,15 @@ namespace softgl::state {
 glm::mat3 normalMatrixOf(const glm::dmat4& modelview);
 
 }  // namespace softgl::state
+
+namespace softgl::state {
+
+// Per-area plan builders, each in its own validate_*.cpp, called by validate().
+// Texture sampling and environment of the live units, texture matrices and
+// texgen (validate_texture.cpp, issue 4); runs on kDirtyTexture|kDirtyTransform.
+void buildTexturePlans(Context& ctx, pipeline::VertexPlan& vp, raster::FragmentPlan& fp);
+// Fog, alpha, stencil, blend, logic op, dither (validate_fragment_ops.cpp, issue 5);
+// runs with the fragment plan.
+void buildFragmentOps(Context& ctx, pipeline::VertexPlan& vp, raster::FragmentPlan& fp);
+
+}  // namespace softgl::state

@@ -40,7 +40,20 @@ file(GLOB_RECURSE CONF_CASES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_D
 list(FILTER CONF_CASES EXCLUDE REGEX "^common/")
 list(SORT CONF_CASES)
 
+# The shared case helper, compiled once per flavour (not once per case).
 set(CONF_CASE_HELPER ${CMAKE_CURRENT_SOURCE_DIR}/cases/common/case.c)
+if(MESA_OK)
+  add_library(conf_case_mesa STATIC ${CONF_CASE_HELPER})
+  target_include_directories(conf_case_mesa PUBLIC ${SOFTGL_MESA_INCLUDE}
+                             ${CMAKE_CURRENT_SOURCE_DIR}/cases/common)
+  target_compile_options(conf_case_mesa PRIVATE ${CONF_C_WARNINGS})
+endif()
+if(OURS_HAVE_OSMESA_H AND TARGET OSMesa)
+  add_library(conf_case_ours STATIC ${CONF_CASE_HELPER})
+  target_include_directories(conf_case_ours BEFORE PUBLIC ${CMAKE_SOURCE_DIR}/include
+                             ${CMAKE_CURRENT_SOURCE_DIR}/cases/common)
+  target_compile_options(conf_case_ours PRIVATE ${CONF_C_WARNINGS})
+endif()
 set(CONF_ALL_TARGETS "")
 set(CONF_MESA_TARGETS "")
 set(CONF_JSON_CASES "")
@@ -53,14 +66,14 @@ foreach(src ${CONF_CASES})
   set(ours_bin "")
 
   if(MESA_OK)
-    add_executable(conf_mesa_${tname} cases/${src} ${CONF_CASE_HELPER})
+    add_executable(conf_mesa_${tname} cases/${src})
     target_include_directories(conf_mesa_${tname} PRIVATE ${SOFTGL_MESA_INCLUDE}
                                ${CMAKE_CURRENT_SOURCE_DIR}/cases/common)
     target_compile_options(conf_mesa_${tname} PRIVATE ${CONF_C_WARNINGS})
     if(uses_glu)
       target_link_libraries(conf_mesa_${tname} PRIVATE ${SOFTGL_MESA_GLU})
     endif()
-    target_link_libraries(conf_mesa_${tname} PRIVATE ${SOFTGL_MESA_OSMESA} ${SOFTGL_LIBM})
+    target_link_libraries(conf_mesa_${tname} PRIVATE conf_case_mesa ${SOFTGL_MESA_OSMESA} ${SOFTGL_LIBM})
     # No RPATH: the Mesa-built binary finds Mesa unless the runner points LD_LIBRARY_PATH at ours.
     set_target_properties(conf_mesa_${tname} PROPERTIES SKIP_BUILD_RPATH TRUE
       OUTPUT_NAME ${tname} RUNTIME_OUTPUT_DIRECTORY ${CONF_OUT}/bin/mesa)
@@ -70,7 +83,7 @@ foreach(src ${CONF_CASES})
   endif()
 
   if(OURS_HAVE_OSMESA_H AND TARGET OSMesa AND (NOT uses_glu OR OURS_HAVE_GLU_H))
-    add_executable(conf_ours_${tname} cases/${src} ${CONF_CASE_HELPER})
+    add_executable(conf_ours_${tname} cases/${src})
     # Ours first so that <GL/gl.h> etc. come from include/, never from /usr/include.
     target_include_directories(conf_ours_${tname} BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/include
                                ${CMAKE_CURRENT_SOURCE_DIR}/cases/common)
@@ -78,7 +91,7 @@ foreach(src ${CONF_CASES})
     if(uses_glu)
       target_link_libraries(conf_ours_${tname} PRIVATE GLU)
     endif()
-    target_link_libraries(conf_ours_${tname} PRIVATE OSMesa ${SOFTGL_LIBM})
+    target_link_libraries(conf_ours_${tname} PRIVATE conf_case_ours OSMesa ${SOFTGL_LIBM})
     set_target_properties(conf_ours_${tname} PROPERTIES
       OUTPUT_NAME ${tname} RUNTIME_OUTPUT_DIRECTORY ${CONF_OUT}/bin/ours)
     list(APPEND CONF_ALL_TARGETS conf_ours_${tname})

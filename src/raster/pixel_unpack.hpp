@@ -1,0 +1,47 @@
+#pragma once
+// Unpacking pixel rectangles from client memory (GL 1.5 §3.6.4): the inverse
+// of pixel_pack. One path for glDrawPixels, glTexImage*/glTexSubImage*,
+// glPolygonStipple-style bitmaps and buffer-object sources. The state layer
+// maps GL enums onto PixelFormat/PixelType and checks the errors first.
+#include <cstddef>
+#include <cstdint>
+
+#include "raster/pixel_pack.hpp"
+
+namespace softgl::raster {
+
+// The unpack pixel-store parameters, already validated (3D terms for
+// glTexImage3D; 2D callers leave imageHeight/skipImages at 0).
+struct UnpackLayout {
+  int alignment = 4;    // 1, 2, 4 or 8
+  int rowLength = 0;    // pixels per row in memory; 0 = the rectangle's width
+  int imageHeight = 0;  // rows per image in memory; 0 = the rectangle's height
+  int skipPixels = 0, skipRows = 0, skipImages = 0;
+  bool swapBytes = false;
+  bool lsbFirst = false;  // bitmaps only
+};
+
+// Bytes from `data` to one past the last byte the unpack of a w x h x d
+// rectangle reads (0 for an empty rectangle): the bound a buffer-object or
+// bounds check uses. Saturates instead of overflowing.
+std::size_t unpackExtent(PixelFormat f, PixelType t, const UnpackLayout& layout, int w, int h,
+                         int d);
+
+// Converts w x h x d pixels of a colour format to float RGBA, out[4 * i],
+// i = (image * h + row) * w + column, row 0 = the first (bottom) row in memory.
+// Components are converted per GL 1.5 table 3.9 (unsigned: c / (2^n - 1),
+// signed: (2c + 1) / (2^n - 1), float as is); LUMINANCE goes to R and
+// LUMINANCE_ALPHA to R and A; missing R, G, B are 0 and a missing A is 1.
+void unpackColor(PixelFormat f, PixelType t, const UnpackLayout& layout, int w, int h, int d,
+                 const void* data, float* out);
+
+// DEPTH_COMPONENT to [0,1] floats; STENCIL_INDEX (or any index) to integers.
+void unpackDepth(PixelType t, const UnpackLayout& layout, int w, int h, const void* data,
+                 float* out);
+void unpackIndex(PixelType t, const UnpackLayout& layout, int w, int h, const void* data,
+                 uint32_t* out);
+
+// A GL_BITMAP rectangle (glBitmap, glPolygonStipple): out[i] = 0 or 1.
+void unpackBitmap(const UnpackLayout& layout, int w, int h, const void* data, uint8_t* out);
+
+}  // namespace softgl::raster

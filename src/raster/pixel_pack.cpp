@@ -7,66 +7,11 @@
 #include <vector>
 
 #include "raster/framebuffer_access.hpp"
+#include "raster/pixel_element.hpp"
 
 namespace softgl::raster {
 
 namespace {
-
-struct PackedLayout {
-  int bytes = 0;
-  int count = 0;
-  std::array<int, 4> bits{};
-  bool reversed = false;
-};
-
-PackedLayout packedLayout(PixelType t) {
-  using T = PixelType;
-  switch (t) {
-    case T::UByte332:
-      return {1, 3, {3, 3, 2, 0}, false};
-    case T::UByte233Rev:
-      return {1, 3, {3, 3, 2, 0}, true};
-    case T::UShort565:
-      return {2, 3, {5, 6, 5, 0}, false};
-    case T::UShort565Rev:
-      return {2, 3, {5, 6, 5, 0}, true};
-    case T::UShort4444:
-      return {2, 4, {4, 4, 4, 4}, false};
-    case T::UShort4444Rev:
-      return {2, 4, {4, 4, 4, 4}, true};
-    case T::UShort5551:
-      return {2, 4, {5, 5, 5, 1}, false};
-    case T::UShort1555Rev:
-      return {2, 4, {5, 5, 5, 1}, true};
-    case T::UInt8888:
-      return {4, 4, {8, 8, 8, 8}, false};
-    case T::UInt8888Rev:
-      return {4, 4, {8, 8, 8, 8}, true};
-    case T::UInt1010102:
-      return {4, 4, {10, 10, 10, 2}, false};
-    case T::UInt2101010Rev:
-      return {4, 4, {10, 10, 10, 2}, true};
-    default:
-      return {};
-  }
-}
-
-std::size_t elementBytes(PixelType t) {
-  switch (t) {
-    case PixelType::UByte:
-    case PixelType::Byte:
-      return 1;
-    case PixelType::UShort:
-    case PixelType::Short:
-      return 2;
-    case PixelType::UInt:
-    case PixelType::Int:
-    case PixelType::Float:
-      return 4;
-    default:
-      return static_cast<std::size_t>(packedLayout(t).bytes);
-  }
-}
 
 // Unsigned normalized: round(f * (2^bits - 1)) of f clamped to [0,1].
 double toUnsigned(double f, int bits) {
@@ -85,8 +30,7 @@ double toSigned(double f, int bits) {
 
 template <typename T>
 void put(uint8_t* p, T v, bool swap) {
-  std::memcpy(p, &v, sizeof(T));
-  if (swap && sizeof(T) > 1) std::reverse(p, p + sizeof(T));
+  storeElement<T>(p, v, swap);
 }
 
 // Stores n component values (normalized colour/depth, or stencil indices
@@ -196,6 +140,27 @@ int colorComponents(PixelFormat f, const std::array<float, 4>& c, bool clamp, do
   }
 }
 
+// One row of float RGBA pixels as format f, type t, at out. `values` is
+// scratch space for the components.
+void packColorRow(PixelFormat f, PixelType t, bool swap, int width, const float* rgba, bool clamp,
+                  std::vector<double>& values, uint8_t* out) {
+  const auto n = static_cast<std::size_t>(componentCount(f));
+  values.resize(static_cast<std::size_t>(width) * n);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(width); ++i) {
+    std::array<float, 4> c{rgba[4 * i], rgba[4 * i + 1], rgba[4 * i + 2], rgba[4 * i + 3]};
+    if (clamp)
+      for (float& ch : c) ch = std::clamp(ch, 0.0f, 1.0f);  // NaN stays, toUnsigned makes it 0
+    colorComponents(f, c, clamp, &values[i * n]);
+  }
+  if (isPackedType(t)) {
+    const std::size_t pixel = pixelBytes(f, t);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(width); ++i)
+      storePacked(&values[i * n], t, swap, out + i * pixel);
+  } else {
+    storeComponents(values.data(), values.size(), t, false, swap, out);
+  }
+}
+
 }  // namespace
 
 int componentCount(PixelFormat f) {
@@ -227,60 +192,94 @@ std::size_t pixelBytes(PixelFormat f, PixelType t) {
 
 std::size_t rowStride(PixelFormat f, PixelType t, const PackLayout& layout, int width) {
   const std::size_t l = static_cast<std::size_t>(layout.rowLength > 0 ? layout.rowLength : width);
-  const std::size_t s = elementBytes(t);
-  const std::size_t a = static_cast<std::size_t>(layout.alignment);
-  const std::size_t bytes = l * pixelBytes(f, t);
-  if (s >= a) return bytes;
-  return (bytes + a - 1) / a * a;  // a * ceil(s n l / a)
+  return alignedRowBytes(l, pixelBytes(f, t), elementBytes(t),
+                         static_cast<std::size_t>(layout.alignment));
+}
+
+void packColor(PixelFormat f, PixelType t, const PackLayout& layout, int w, int h, int d,
+               const float* rgba, bool clamp, void* dest) {
+  if (w <= 0 || h <= 0 || d <= 0 || !dest) return;
+  const std::size_t stride = rowStride(f, t, layout, w);
+  const std::size_t image =
+      stride * static_cast<std::size_t>(layout.imageHeight > 0 ? layout.imageHeight : h);
+  auto* base = static_cast<uint8_t*>(dest) + static_cast<std::size_t>(layout.skipImages) * image +
+               static_cast<std::size_t>(layout.skipRows) * stride +
+               static_cast<std::size_t>(layout.skipPixels) * pixelBytes(f, t);
+  const bool clampAll = clamp || t != PixelType::Float;
+  std::vector<double> values;
+  for (int z = 0; z < d; ++z)
+    for (int row = 0; row < h; ++row) {
+      packColorRow(
+          f, t, layout.swapBytes, w, rgba, clampAll, values,
+          base + static_cast<std::size_t>(z) * image + static_cast<std::size_t>(row) * stride);
+      rgba += 4 * static_cast<std::size_t>(w);
+    }
 }
 
 void readPixels(const Framebuffer& fb, const PixelRect& rect, PixelFormat format, PixelType type,
-                const PackLayout& layout, bool clampColor, void* dest) {
+                const PackLayout& layout, bool clampColor, void* dest,
+                const PixelTransfer* transfer) {
   if (rect.width <= 0 || rect.height <= 0 || !dest) return;
   const std::size_t stride = rowStride(format, type, layout, rect.width);
   const std::size_t pixel = pixelBytes(format, type);
-  const bool packed = isPackedType(type);
-  const bool index = format == PixelFormat::Stencil;
-  const int n = componentCount(format);
-  // The colour conversion to fixed point clamps anyway; float output keeps
-  // unclamped values only for unclamped float buffers.
-  const bool clamp = clampColor || type != PixelType::Float;
-  std::vector<double> values(static_cast<std::size_t>(rect.width) * static_cast<std::size_t>(n));
   auto* base = static_cast<uint8_t*>(dest) + static_cast<std::size_t>(layout.skipRows) * stride +
                static_cast<std::size_t>(layout.skipPixels) * pixel;
+  const auto width = static_cast<std::size_t>(rect.width);
+  std::vector<double> values(width);
+  if (format != PixelFormat::Depth && format != PixelFormat::Stencil) {
+    // The colour conversion to fixed point clamps anyway; float output keeps
+    // unclamped values only for unclamped float buffers.
+    const bool clamp = clampColor || type != PixelType::Float;
+    std::vector<float> rgba(4 * width);
+    for (int row = 0; row < rect.height; ++row) {
+      const int y = rect.y + row;
+      for (int i = 0; i < rect.width; ++i) {
+        const int x = rect.x + i;
+        const bool inside = y >= 0 && y < fb.height() && x >= 0 && x < fb.width();
+        // GL leaves pixels outside the window undefined; we write zero.
+        const std::array<float, 4> c = inside ? readColor(fb, x, y) : std::array<float, 4>{};
+        std::copy(c.begin(), c.end(), &rgba[4 * static_cast<std::size_t>(i)]);
+      }
+      if (transfer && !transfer->colorIsIdentity()) transferColor(*transfer, rgba.data(), width);
+      packColorRow(format, type, layout.swapBytes, rect.width, rgba.data(), clamp, values,
+                   base + static_cast<std::size_t>(row) * stride);
+    }
+    return;
+  }
+  const bool index = format == PixelFormat::Stencil;
+  std::vector<uint32_t> indices(index ? width : 0);
   const double depthScale = fb.depth.bits > 0 ? 1.0 / static_cast<double>(fb.depth.maxValue()) : 0;
-
   for (int row = 0; row < rect.height; ++row) {
     const int y = rect.y + row;
     const bool rowInside = y >= 0 && y < fb.height();
     for (int i = 0; i < rect.width; ++i) {
       const int x = rect.x + i;
-      double* v = &values[static_cast<std::size_t>(i) * static_cast<std::size_t>(n)];
-      if (!rowInside || x < 0 || x >= fb.width()) {
-        std::fill(v, v + n, 0.0);  // GL leaves these undefined; we write zero
-        continue;
-      }
+      double& v = values[static_cast<std::size_t>(i)];
+      v = 0.0;
+      if (!rowInside || x < 0 || x >= fb.width()) continue;
       const std::size_t at = static_cast<std::size_t>(y) * static_cast<std::size_t>(fb.width()) +
                              static_cast<std::size_t>(x);
-      if (format == PixelFormat::Depth) {
-        v[0] = fb.depth.values.size() > at ? fb.depth.values[at] * depthScale : 0.0;
-      } else if (index) {
-        v[0] = fb.stencil.values.size() > at ? fb.stencil.values[at] : 0.0;
-      } else {
-        std::array<float, 4> c = readColor(fb, x, y);
-        if (clamp)
-          for (float& ch : c) ch = std::clamp(ch, 0.0f, 1.0f);
-        colorComponents(format, c, clamp, v);
+      if (index) {
+        if (fb.stencil.values.size() > at) v = fb.stencil.values[at];
+      } else if (fb.depth.values.size() > at) {
+        v = fb.depth.values[at] * depthScale;
       }
     }
-    uint8_t* out = base + static_cast<std::size_t>(row) * stride;
-    if (packed) {
-      for (int i = 0; i < rect.width; ++i)
-        storePacked(&values[static_cast<std::size_t>(i * n)], type, layout.swapBytes,
-                    out + static_cast<std::size_t>(i) * pixel);
-    } else {
-      storeComponents(values.data(), values.size(), type, index, layout.swapBytes, out);
+    if (transfer && index) {
+      for (std::size_t i = 0; i < width; ++i) indices[i] = static_cast<uint32_t>(values[i]);
+      transferIndex(*transfer, true, indices.data(), width);
+      // Indices pack masked to the type's width: keep them as signed values
+      // so that the conversion below wraps them, not saturates.
+      for (std::size_t i = 0; i < width; ++i) values[i] = static_cast<int32_t>(indices[i]);
+    } else if (transfer) {
+      // Depth in double (32-bit buffers); clamped after scale and bias.
+      for (double& v : values)
+        v = std::clamp(v * static_cast<double>(transfer->depthScale) +
+                           static_cast<double>(transfer->depthBias),
+                       0.0, 1.0);
     }
+    storeComponents(values.data(), width, type, index, layout.swapBytes,
+                    base + static_cast<std::size_t>(row) * stride);
   }
 }
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "raster/framebuffer.hpp"
+#include "raster/pixel_transfer.hpp"
 
 namespace softgl::raster {
 
@@ -48,13 +49,16 @@ enum class PixelType : uint8_t {
   UInt2101010Rev,
 };
 
-// The pack pixel-store parameters, already validated.
+// The pack pixel-store parameters, already validated (imageHeight and
+// skipImages only for 3D images, glGetTexImage).
 struct PackLayout {
   int alignment = 4;  // 1, 2, 4 or 8
   int rowLength = 0;  // pixels per row in memory; 0 = the rectangle's width
   int skipPixels = 0, skipRows = 0;
   bool swapBytes = false;
   bool lsbFirst = false;  // bitmaps only
+  int imageHeight = 0;    // rows per image in memory; 0 = the rectangle's height
+  int skipImages = 0;
 };
 
 int componentCount(PixelFormat f);
@@ -73,9 +77,21 @@ struct PixelRect {
 // first. Colour components are clamped to [0,1] when clampColor (always for
 // fixed-point buffers); pixels outside the framebuffer read as 0. Only the
 // bytes of the rectangle's pixels are written, never row padding. Depth and
-// stencil formats need the buffer (the caller checks).
+// stencil formats need the buffer (the caller checks). With `transfer`, the
+// pixel transfer operations apply before the final clamp (§4.3.2): colour
+// scale, bias and maps; depth scale and bias; stencil shift, offset and map.
 void readPixels(const Framebuffer& fb, const PixelRect& rect, PixelFormat format, PixelType type,
-                const PackLayout& layout, bool clampColor, void* dest);
+                const PackLayout& layout, bool clampColor, void* dest,
+                const PixelTransfer* transfer = nullptr);
+
+// The inverse of unpackColor: packs w x h x d float RGBA pixels (rgba[4 * i],
+// i = (image * h + row) * w + column) as colour format f, type t. Fixed-point
+// types clamp to [0,1] (§4.3.2, so signed types never see negative values);
+// the float type clamps only when `clamp`. LUMINANCE is
+// R + G + B (§4.3.2), clamped as the components are. Only the rectangle's
+// bytes are written, never row padding.
+void packColor(PixelFormat f, PixelType t, const PackLayout& layout, int w, int h, int d,
+               const float* rgba, bool clamp, void* dest);
 
 // Packs a width x height bitmap (rows bottom first, srcRowBytes apart, bit 7
 // of byte 0 = x 0) as GL_COLOR_INDEX/GL_BITMAP data; only the rectangle's

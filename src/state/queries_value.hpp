@@ -72,6 +72,7 @@ QueryResult queryRaster(Context& ctx, GLenum pname);    // points, lines, polygo
 QueryResult queryFragment(Context& ctx, GLenum pname);  // per-fragment, framebuffer control, hints
 QueryResult queryClient(Context& ctx, GLenum pname);    // arrays, pixel store, lists
 QueryResult queryLimits(Context& ctx, GLenum pname);    // implementation and framebuffer limits
+QueryResult queryPixels(Context& ctx, GLenum pname);    // pixel transfer, maps, zoom, raster pos
 
 // GL 1.5 §6.1.2 conversions, shared with glGetLight/glGetMaterial.
 GLint toInteger(QueryKind kind, double v);

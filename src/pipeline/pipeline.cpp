@@ -3,6 +3,7 @@
 #include "pipeline/assembly.hpp"
 #include "pipeline/lighting.hpp"
 #include "pipeline/primitive_output.hpp"
+#include "pipeline/shaded_point.hpp"
 #include "pipeline/shaded_vertices.hpp"
 #include "pipeline/vertex_transform.hpp"
 
@@ -104,6 +105,23 @@ void Pipeline::drawTo(const VertexPlan& plan, Primitive prim, const VertexBatch&
                       PrimitiveSink& sink) {
   if (!impl_) impl_.reset(new Impl);
   impl_->draw(plan, prim, batch, sink);
+}
+
+void Pipeline::shadePoint(const VertexPlan& plan, const VertexBatch& batch, ShadedPoint& out) {
+  out.visible = false;
+  if (batch.size() == 0) return;
+  if (!impl_) impl_.reset(new Impl);
+  Impl& p = *impl_;
+  transformVertices(plan, batch, true, p.sv);
+  p.shade(plan, batch);
+  out.visible = p.sv.outcode[0] == 0;
+  out.win = p.sv.win[0];
+  out.clip = p.sv.clip[0];
+  out.eye = p.sv.eye.empty() ? glm::dvec4(0.0) : p.sv.eye[0];
+  if (p.sv.twoSided) {  // as draw(): the lighting stage keeps its buffers
+    p.sv.backColor.swap(p.lit.color[1]);
+    p.sv.backSecondary.swap(p.lit.secondary[1]);
+  }
 }
 
 void Pipeline::draw(const VertexPlan& plan, Primitive prim, const VertexBatch& batch,

@@ -13,6 +13,8 @@
 
 namespace softgl::pipeline {
 
+struct ShadedPoint;  // pipeline/shaded_point.hpp
+
 class Pipeline {
  public:
   // Draws the batch as one primitive of the given type (one glBegin/glEnd).
@@ -22,6 +24,9 @@ class Pipeline {
   // later select/feedback).
   void drawTo(const VertexPlan& plan, Primitive prim, const VertexBatch& batch,
               PrimitiveSink& sink);
+  // The first vertex of the batch through the vertex stages only (transform,
+  // lighting, texture coordinates, clipping test): glRasterPos.
+  void shadePoint(const VertexPlan& plan, const VertexBatch& batch, ShadedPoint& out);
 
  private:
   struct Impl;

@@ -12,6 +12,9 @@
 
 namespace softgl::raster {
 
+struct PixelRectDraw;   // raster/pixel_rect.hpp
+class PixelRectSource;  // raster/pixel_rect.hpp
+
 class Rasterizer {
  public:
   // Must be called before drawing whenever the plan or the framebuffer changed.
@@ -26,6 +29,10 @@ class Rasterizer {
   void line(const Vertex& a, const Vertex& b, float depthOffset);
   void resetLineStipple();
   void point(const Vertex& p, float depthOffset);
+  // A zoomed rectangle of pixel groups (glDrawPixels, glCopyPixels,
+  // glBitmap) as fragments through the chain, or as stencil writes
+  // (raster/pixel_rect.cpp).
+  void pixelRect(const PixelRectDraw& d, PixelRectSource& src);
 
   // Number of fragments that reached the framebuffer write (for tests and,
   // later, occlusion queries).

@@ -1,0 +1,76 @@
+#include "state/raster_pos.hpp"
+
+#include <cmath>
+
+#include "pipeline/lighting.hpp"
+#include "pipeline/shaded_point.hpp"
+#include "state/gl_checks.hpp"
+
+namespace softgl::state {
+
+namespace {
+
+std::array<float, 4> clamped(const glm::vec4& c) {
+  using pipeline::clampColor;
+  return {clampColor(c.r), clampColor(c.g), clampColor(c.b), clampColor(c.a)};
+}
+
+}  // namespace
+
+void rasterPos(Context& ctx, float x, float y, float z, float w) {
+  if (rejectInsideBeginEnd(ctx)) return;
+  validate(ctx);
+  // The batch is empty outside Begin/End: borrow it for the one vertex.
+  pipeline::VertexBatch& b = ctx.batch;
+  const CurrentState& cur = ctx.current;
+  b.clear();
+  b.position.emplace_back(x, y, z, w);
+  b.color.push_back(cur.color);
+  b.normal.push_back(cur.normal);
+  for (std::size_t u = 0; u < b.texcoord.size(); ++u) b.texcoord[u].push_back(cur.texcoord[u]);
+  b.edgeFlag.push_back(1);
+  pipeline::ShadedPoint p;
+  ctx.pipeline.shadePoint(ctx.vertexPlan, b, p);
+  b.clear();
+
+  RasterPosition& rp = ctx.pixel.rasterPos;
+  rp.valid = p.visible;
+  if (!p.visible) return;
+  const raster::Vertex& v = p.win;
+  rp.window = {v.x, v.y, v.z, static_cast<float>(p.clip.w)};
+  // The eye distance (GL 1.5 §2.13). With GL_FOG_COORDINATE_SOURCE =
+  // GL_FOG_COORDINATE it is the current fog coordinate (GL 1.4); that source
+  // comes with fog (fragment ops), and is not yet applied here.
+  rp.distance =
+      static_cast<float>(std::sqrt(p.eye.x * p.eye.x + p.eye.y * p.eye.y + p.eye.z * p.eye.z));
+  rp.color = {v.v[raster::kColorR], v.v[raster::kColorG], v.v[raster::kColorB],
+              v.v[raster::kColorA]};
+  if (ctx.lighting.enabled) {
+    rp.secondaryColor = {v.v[raster::kSecondaryR], v.v[raster::kSecondaryG],
+                         v.v[raster::kSecondaryB], 1.0f};
+  } else {
+    rp.secondaryColor = clamped(cur.secondaryColor);
+  }
+  rp.index = cur.index;
+  for (std::size_t u = 0; u < rp.texcoord.size(); ++u)
+    for (std::size_t k = 0; k < 4; ++k)
+      rp.texcoord[u][k] = v.v[static_cast<std::size_t>(raster::kTexCoord0) + 4 * u + k];
+}
+
+void windowPos(Context& ctx, float x, float y, float z) {
+  if (rejectInsideBeginEnd(ctx)) return;
+  const CurrentState& cur = ctx.current;
+  RasterPosition& rp = ctx.pixel.rasterPos;
+  const double zc = z > 0.0f ? (z < 1.0f ? static_cast<double>(z) : 1.0) : 0.0;  // NaN -> 0
+  const double n = ctx.viewport.depthNear, f = ctx.viewport.depthFar;
+  rp.window = {x, y, static_cast<float>(n + zc * (f - n)), 1.0f};
+  rp.valid = true;
+  rp.distance = 0.0f;  // the current fog coordinate with GL_FOG_COORDINATE source (fog, not yet)
+  rp.color = clamped(cur.color);
+  rp.secondaryColor = clamped(cur.secondaryColor);
+  rp.index = cur.index;
+  for (std::size_t u = 0; u < rp.texcoord.size(); ++u)
+    for (std::size_t k = 0; k < 4; ++k) rp.texcoord[u][k] = cur.texcoord[u][static_cast<int>(k)];
+}
+
+}  // namespace softgl::state

@@ -24,6 +24,7 @@ void Rasterizer::begin(const PrimitivePlan& prim, const FragmentPlan& frag, Fram
   fctx_.fb = &fb;
   fctx_.polygonStipple = prim.polygonStipplePattern;
   fctx_.written = 0;
+  fctx_.texture = &frag_.texture;
   polygonChain_ = buildFragmentChain(frag, fb, {.polygonStipple = prim.polygonStipple});
   otherChain_ = buildFragmentChain(frag, fb, {.polygonStipple = false});
   needZ_ = chainNeedsDepth(frag, fb);

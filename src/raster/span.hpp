@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "raster/framebuffer.hpp"
+#include "raster/texture_plan.hpp"
 #include "raster/vertex.hpp"
 
 namespace softgl::raster {
@@ -22,13 +23,17 @@ struct Span {
   // Filtered texel (R,G,B,A) of each live texture unit, written by the
   // sampling stage and read by the environment stage (issue 4).
   alignas(32) float texel[4][4][kMax];
+  // The colour before the first environment stage, kept only when a later
+  // unit's combine reads GL_PRIMARY_COLOR.
+  alignas(32) float primary[4][kMax];
 };
 
 // What the span stages read; copied from the plan in Rasterizer::begin().
 struct FragmentContext {
   Framebuffer* fb = nullptr;
   std::array<uint32_t, 32> polygonStipple{};
-  uint64_t written = 0;  // fragments that reached the colour write
+  const TexturePlan* texture = nullptr;  // the rasterizer's copy of FragmentPlan::texture
+  uint64_t written = 0;                  // fragments that reached the colour write
 };
 
 using SpanStage = void (*)(FragmentContext&, Span&);

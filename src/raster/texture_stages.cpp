@@ -1,8 +1,36 @@
-// Texture stages of the span chain; nothing until units can be live.
+// Texture stages of the span chain: per live unit, in unit order, the
+// sampling stage then the environment stage (GL 1.5 §3.8.15: units apply in
+// sequence, each taking the previous unit's result as Cf).
 #include "raster/texture_stages.hpp"
+
+#include "raster/texture_env_stages.hpp"
 
 namespace softgl::raster {
 
-void appendTextureStages(FragmentChain&, const TexturePlan&) {}
+namespace {
+
+bool readsPrimary(const TexEnvPlan& e) {
+  if (e.mode != TexEnvMode::Combine) return false;
+  for (int j = 0; j < 3; ++j)
+    if (e.rgbSource[j] == CombineSource::Primary || e.alphaSource[j] == CombineSource::Primary)
+      return true;
+  return false;
+}
+
+}  // namespace
+
+void appendTextureStages(FragmentChain& chain, const TexturePlan& plan) {
+  // buildTextureEnvPlans turns PRIMARY_COLOR of the first live unit into
+  // PREVIOUS, so the copy is made only when a later unit needs it.
+  bool save = false;
+  for (int u = 0; u < kTextureUnits; ++u)
+    if (plan.liveUnits & (1u << u)) save = save || readsPrimary(plan.units[std::size_t(u)].env);
+  if (save) chain.add(savePrimaryStage());
+  for (int u = 0; u < kTextureUnits; ++u) {
+    if (!(plan.liveUnits & (1u << u))) continue;
+    // The sampling stage (texcore's samplingStageFor) goes here, before the environment.
+    chain.add(envStageFor(plan.units[std::size_t(u)], u));
+  }
+}
 
 }  // namespace softgl::raster

@@ -5,6 +5,7 @@
 #include "pipeline/primitive_output.hpp"
 #include "pipeline/shaded_point.hpp"
 #include "pipeline/shaded_vertices.hpp"
+#include "pipeline/texcoords.hpp"
 #include "pipeline/vertex_transform.hpp"
 
 namespace softgl::pipeline {
@@ -37,6 +38,7 @@ struct Pipeline::Impl {
   LitColors lit;
   Assembly assembly;
   OutputScratch output;
+  TexCoordScratch texScratch;
 
   void draw(const VertexPlan& plan, Primitive prim, const VertexBatch& batch, PrimitiveSink& sink);
   void shade(const VertexPlan& plan, const VertexBatch& batch);
@@ -70,15 +72,8 @@ void Pipeline::Impl::shade(const VertexPlan& plan, const VertexBatch& batch) {
     for (std::size_t i = 0; i < n; ++i) setColors(sv.win[i], glm::vec4(1.0f), glm::vec3(0.0f));
   }
   for (std::size_t i = 0; i < n; ++i) sv.win[i].v[raster::kFog] = 0.0f;
-  for (int u = 0; u < kMaxTextureUnits; ++u) {
-    const auto& tc = batch.texcoord[std::size_t(u)];
-    const std::size_t base = std::size_t(raster::kTexCoord0 + 4 * u);
-    const bool have = tc.size() == n;
-    for (std::size_t i = 0; i < n; ++i) {
-      const glm::vec4 t = have ? tc[i] : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-      for (std::size_t k = 0; k < 4; ++k) sv.win[i].v[base + k] = t[int(k)];
-    }
-  }
+  // Only the live units' coordinates: the rasterizer reads no others.
+  if (plan.texcoord.liveUnits) texCoordVertices(plan, batch, sv.eye, texScratch, sv.win);
   for (std::size_t i = 0; i < n; ++i)
     if (sv.outcode[i] == 0) toWindow(plan, sv.clip[i], sv.win[i]);
 }
@@ -87,7 +82,7 @@ void Pipeline::Impl::draw(const VertexPlan& plan, Primitive prim, const VertexBa
                           PrimitiveSink& sink) {
   const std::size_t n = batch.size();
   if (n == 0) return;
-  const bool needEye = plan.lighting || plan.clipPlaneMask != 0;
+  const bool needEye = plan.lighting || plan.clipPlaneMask != 0 || plan.texcoord.needEye;
   transformVertices(plan, batch, needEye, sv);
   shade(plan, batch);
   assemble(prim, uint32_t(n), assembly);

@@ -25,8 +25,12 @@ struct VertexBatch {
   std::vector<glm::vec4> position;                                // object coordinates
   std::vector<glm::vec4> color;                                   // current colour at the vertex
   std::vector<glm::vec3> normal;                                  // current normal at the vertex
-  std::array<std::vector<glm::vec4>, kMaxTextureUnits> texcoord;  // stored for the texture issue
+  std::array<std::vector<glm::vec4>, kMaxTextureUnits> texcoord;  // texcoordUnits' only
   std::vector<uint8_t> edgeFlag;
+
+  // The units whose current texture coordinates each vertex records: the
+  // live units that read them, fixed at glBegin from the validated plan.
+  uint8_t texcoordUnits = 0;
   // glMaterial between Begin and End: materialIndex[i] selects the
   // front/back material pair in materials (index 0 = the plan's own).
   std::vector<uint16_t> materialIndex;

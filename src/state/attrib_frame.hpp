@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "state/state_groups.hpp"
+#include "state/texture_env_state.hpp"
 
 namespace softgl::state {
 
@@ -35,6 +36,11 @@ struct AttribFrame {
   ScissorState scissor;
   GLuint listBase = 0;    // GL_LIST_BIT
   int activeTexture = 0;  // GL_TEXTURE_BIT
+
+  // GL_TEXTURE_BIT: every unit's environment and texgen; GL_ENABLE_BIT: the
+  // texgen enables of every unit.
+  TextureEnvState textureEnv;
+  std::array<std::array<bool, 4>, kMaxTextureUnits> texGenEnabled{};
 };
 
 }  // namespace softgl::state

@@ -32,13 +32,18 @@ void pushAttrib(Context& ctx, GLbitfield mask) {
   }
   if (mask & GL_ENABLE_BIT) {
     for (GLenum cap : enableCapabilities()) f.enables.push_back(*enableSlot(ctx, cap)->flag);
+    for (size_t u = 0; u < f.texGenEnabled.size(); ++u)
+      f.texGenEnabled[u] = ctx.texture.env.gen[u].enabled;
   }
   if (mask & GL_COLOR_BUFFER_BIT) f.colorBuffer = ctx.colorBuffer;
   if (mask & GL_PIXEL_MODE_BIT) f.readBuffer = ctx.colorBuffer.readBuffer;
   if (mask & GL_HINT_BIT) f.hints = ctx.hints;
   if (mask & GL_SCISSOR_BIT) f.scissor = ctx.scissor;
   if (mask & GL_LIST_BIT) f.listBase = ctx.lists.base;
-  if (mask & GL_TEXTURE_BIT) f.activeTexture = ctx.transform.activeTexture;
+  if (mask & GL_TEXTURE_BIT) {
+    f.activeTexture = ctx.transform.activeTexture;
+    f.textureEnv = ctx.texture.env;
+  }
 }
 
 void popAttrib(Context& ctx) {
@@ -71,6 +76,8 @@ void popAttrib(Context& ctx) {
   if (mask & GL_ENABLE_BIT) {
     size_t i = 0;
     for (GLenum cap : enableCapabilities()) *enableSlot(ctx, cap)->flag = f.enables[i++];
+    for (size_t u = 0; u < f.texGenEnabled.size(); ++u)
+      ctx.texture.env.gen[u].enabled = f.texGenEnabled[u];
   }
   if (mask & GL_COLOR_BUFFER_BIT) {
     const GLenum readBuffer = ctx.colorBuffer.readBuffer;
@@ -81,7 +88,10 @@ void popAttrib(Context& ctx) {
   if (mask & GL_HINT_BIT) ctx.hints = f.hints;
   if (mask & GL_SCISSOR_BIT) ctx.scissor = f.scissor;
   if (mask & GL_LIST_BIT) ctx.lists.base = f.listBase;
-  if (mask & GL_TEXTURE_BIT) ctx.transform.activeTexture = f.activeTexture;
+  if (mask & GL_TEXTURE_BIT) {
+    ctx.transform.activeTexture = f.activeTexture;
+    ctx.texture.env = f.textureEnv;
+  }
   ctx.attribStack.pop_back();
   ctx.dirty |= kDirtyAll & ~static_cast<uint32_t>(kDirtyFramebuffer);
 }

@@ -53,6 +53,12 @@ std::optional<EnableSlot> enableSlot(Context& ctx, GLenum cap) {
     return EnableSlot{&ctx.lighting.lights[cap - GL_LIGHT0].enabled, kDirtyLighting};
   if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + static_cast<GLenum>(kMaxClipPlanes))
     return EnableSlot{&ctx.transform.clipPlaneEnabled[cap - GL_CLIP_PLANE0], kDirtyTransform};
+  // Texture coordinate generation of the active unit. Not in kCapabilities:
+  // glPushAttrib(GL_ENABLE_BIT) saves every unit's (attrib_stack.cpp).
+  if (cap >= GL_TEXTURE_GEN_S && cap <= GL_TEXTURE_GEN_Q) {
+    TexGenUnit& g = ctx.texture.env.gen[static_cast<size_t>(ctx.transform.activeTexture)];
+    return EnableSlot{&g.enabled[cap - GL_TEXTURE_GEN_S], kDirtyTexture};
+  }
   switch (cap) {
     case GL_LIGHTING:
       return EnableSlot{&ctx.lighting.enabled, kDirtyLighting};

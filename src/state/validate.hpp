@@ -15,6 +15,10 @@ namespace softgl::state {
 // Texture sampling and environment of the live units, texture matrices and
 // texgen (validate_texture.cpp, issue 4); runs on kDirtyTexture|kDirtyTransform.
 void buildTexturePlans(Context& ctx, pipeline::VertexPlan& vp, raster::FragmentPlan& fp);
+// The environment of each live unit and the vertex stage's texgen and texture
+// matrices (validate_texture_env.cpp); buildTexturePlans calls it after it has
+// set liveUnits and the base formats.
+void buildTextureEnvPlans(Context& ctx, pipeline::VertexPlan& vp, raster::FragmentPlan& fp);
 // Fog, alpha, stencil, blend, logic op, dither (validate_fragment_ops.cpp, issue 5);
 // runs with the fragment plan.
 void buildFragmentOps(Context& ctx, pipeline::VertexPlan& vp, raster::FragmentPlan& fp);

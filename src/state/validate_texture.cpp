@@ -3,8 +3,9 @@
 
 namespace softgl::state {
 
-void buildTexturePlans(Context&, pipeline::VertexPlan&, raster::FragmentPlan& fp) {
+void buildTexturePlans(Context& ctx, pipeline::VertexPlan& vp, raster::FragmentPlan& fp) {
   fp.texture.liveUnits = 0;
+  buildTextureEnvPlans(ctx, vp, fp);
 }
 
 }  // namespace softgl::state

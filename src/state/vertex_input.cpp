@@ -1,5 +1,7 @@
 #include "state/vertex_input.hpp"
 
+#include <bit>
+
 #include "state/gl_checks.hpp"
 #include "state/lighting.hpp"
 
@@ -11,6 +13,10 @@ void begin(Context& ctx, GLenum mode) {
   ctx.insideBeginEnd = true;
   ctx.primitive = static_cast<pipeline::Primitive>(mode);
   ctx.batch.clear();
+  // Which texture coordinates each vertex records: no state that decides it
+  // can change before glEnd, and GL takes the current coordinates at glVertex.
+  validate(ctx);
+  ctx.batch.texcoordUnits = ctx.vertexPlan.texcoord.recordUnits;
 }
 
 void end(Context& ctx) {
@@ -31,7 +37,10 @@ void vertex(Context& ctx, float x, float y, float z, float w) {
   b.position.emplace_back(x, y, z, w);
   b.color.push_back(cur.color);
   b.normal.push_back(cur.normal);
-  for (size_t u = 0; u < b.texcoord.size(); ++u) b.texcoord[u].push_back(cur.texcoord[u]);
+  for (unsigned m = b.texcoordUnits; m != 0; m &= m - 1) {
+    const auto u = static_cast<size_t>(std::countr_zero(m));
+    b.texcoord[u].push_back(cur.texcoord[u]);
+  }
   b.edgeFlag.push_back(cur.edgeFlag ? 1 : 0);
   if (!b.materials.empty())
     b.materialIndex.push_back(static_cast<uint16_t>(b.materials.size() - 1));

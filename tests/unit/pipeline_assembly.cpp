@@ -281,6 +281,7 @@ TEST(PipelinePolygonOffset, NegativeSlopeUsesMagnitude) {
 
 TEST(PipelineAssembly, TexCoordsLandInTheirSlots) {
   VertexPlan plan = test::basicPlan();
+  plan.texcoord.liveUnits = plan.texcoord.recordUnits = 0b0101;  // units 0 and 2 are sampled
   VertexBatch b = circle(3);
   b.texcoord[2] = {glm::vec4(1, 2, 3, 4), glm::vec4(0), glm::vec4(0)};
   const RecordingSink s = draw(plan, Primitive::Triangles, b);
@@ -288,6 +289,7 @@ TEST(PipelineAssembly, TexCoordsLandInTheirSlots) {
   EXPECT_EQ(v[raster::kTexCoord0 + 8], 1.0f);
   EXPECT_EQ(v[raster::kTexCoord0 + 11], 4.0f);
   EXPECT_EQ(v[raster::kTexCoord0 + 3], 1.0f);  // unit 0 unset: q = 1
+  EXPECT_EQ(v[raster::kTexCoord0 + 4], 0.0f);  // unit 1 is not live: never written
 }
 
 TEST(PipelineAssembly, ReusedPipelineGivesTheSameResult) {

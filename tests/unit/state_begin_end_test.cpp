@@ -55,8 +55,11 @@ TEST(StateBeginEnd, VerticesCarryTheCurrentAttributes) {
   EXPECT_EQ(b.color[0], glm::vec4(1, 0, 0, 1));
   EXPECT_EQ(b.color[1], glm::vec4(0, 1, 0, 0.5f));
   EXPECT_EQ(b.normal[1], glm::vec3(0, 1, 0));
-  EXPECT_EQ(b.texcoord[0][0], glm::vec4(0.5f, 0.25f, 0, 1));
-  EXPECT_EQ(b.texcoord[1][1], glm::vec4(1, 2, 3, 4));
+  // No texture unit is live: no texture coordinates are recorded
+  // (state_texture_env_test.cpp covers the live case).
+  EXPECT_TRUE(b.texcoord[0].empty());
+  EXPECT_TRUE(b.texcoord[1].empty());
+  EXPECT_EQ(ctx.current.texcoord[1], glm::vec4(1, 2, 3, 4));
   EXPECT_EQ(b.edgeFlag[0], 0);
   EXPECT_EQ(b.edgeFlag[1], 1);
   EXPECT_TRUE(b.materialIndex.empty());

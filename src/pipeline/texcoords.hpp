@@ -1,0 +1,25 @@
+#pragma once
+// Texture coordinates of the live units (GL 1.5 §2.11.4, §2.10.2): the
+// current coordinates, generated components replaced, then the texture matrix.
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "pipeline/plan.hpp"
+#include "raster/vertex.hpp"
+
+namespace softgl::pipeline {
+
+struct TexCoordScratch {
+  std::vector<glm::vec3> normal;   // eye-space normals (sphere/reflection/normal map)
+  std::vector<glm::vec3> reflect;  // reflection vectors (sphere/reflection map)
+  std::vector<glm::vec4> coord;    // one unit's (s,t,r,q)
+};
+
+// Writes varyings kTexCoord0 + 4u .. +3 of win[i] for each unit in
+// plan.texcoord.liveUnits. `eye` holds eye coordinates when plan.texcoord.needEye.
+void texCoordVertices(const VertexPlan& plan, const VertexBatch& batch,
+                      const std::vector<glm::dvec4>& eye, TexCoordScratch& s,
+                      std::vector<raster::Vertex>& win);
+
+}  // namespace softgl::pipeline

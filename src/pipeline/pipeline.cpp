@@ -111,6 +111,15 @@ void Pipeline::shadePoint(const VertexPlan& plan, const VertexBatch& batch, Shad
   p.shade(plan, batch);
   out.visible = p.sv.outcode[0] == 0;
   out.win = p.sv.win[0];
+  // The raster position keeps every unit's coordinates (GL 1.5 §2.13): the
+  // live units' came through texgen and the texture matrix in shade(); the
+  // others are copied as recorded (their texgen/matrix are not applied yet).
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    const auto& tc = batch.texcoord[std::size_t(u)];
+    if ((plan.texcoord.liveUnits & (1u << u)) || tc.empty()) continue;
+    for (std::size_t k = 0; k < 4; ++k)
+      out.win.v[std::size_t(raster::kTexCoord0 + 4 * u) + k] = tc[0][int(k)];
+  }
   out.clip = p.sv.clip[0];
   out.eye = p.sv.eye.empty() ? glm::dvec4(0.0) : p.sv.eye[0];
   if (p.sv.twoSided) {  // as draw(): the lighting stage keeps its buffers

@@ -33,6 +33,13 @@ GLAPI void APIENTRY glNormalPointer(GLenum type, GLsizei stride, const void* ptr
 GLAPI void APIENTRY glColorPointer(GLint size, GLenum type, GLsizei stride, const void* ptr) {
   api::immediate<state::colorPointer>(size, type, stride, ptr);
 }
+GLAPI void APIENTRY glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride,
+                                            const void* ptr) {
+  api::immediate<state::secondaryColorPointer>(size, type, stride, ptr);
+}
+GLAPI void APIENTRY glFogCoordPointer(GLenum type, GLsizei stride, const void* ptr) {
+  api::immediate<state::fogCoordPointer>(type, stride, ptr);
+}
 GLAPI void APIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const void* ptr) {
   api::immediate<state::texCoordPointer>(size, type, stride, ptr);
 }

@@ -1,6 +1,10 @@
 #include "pipeline/pipeline.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "pipeline/assembly.hpp"
+#include "pipeline/fog.hpp"
 #include "pipeline/lighting.hpp"
 #include "pipeline/primitive_output.hpp"
 #include "pipeline/shaded_point.hpp"
@@ -29,6 +33,21 @@ class RasterizerSink final : public PrimitiveSink {
  private:
   raster::Rasterizer& r_;
 };
+
+// GL 1.4 §3.3: derived point sizes from the eye distance of each vertex.
+void setPointSizes(const VertexPlan& plan, ShadedVertices& sv) {
+  const glm::vec3 k = plan.pointDistanceAttenuation;
+  const std::size_t n = sv.win.size();
+  const bool haveEye = sv.eye.size() == n;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double d = haveEye ? glm::length(glm::dvec3(sv.eye[i])) : 0.0;
+    const double q = double{k.x} + double{k.y} * d + double{k.z} * d * d;
+    double size = q > 0 ? double{plan.pointSize} / std::sqrt(q) : double{plan.pointSizeMax};
+    if (!std::isfinite(size)) size = plan.pointSizeMax;
+    sv.win[i].pointSize =
+        static_cast<float>(std::clamp(size, double{plan.pointSizeMin}, double{plan.pointSizeMax}));
+  }
+}
 
 }  // namespace
 
@@ -62,16 +81,19 @@ void Pipeline::Impl::shade(const VertexPlan& plan, const VertexBatch& batch) {
       sv.backSecondary.swap(lit.secondary[1]);
     }
   } else if (batch.color.size() == n) {
+    const bool haveSecondary = batch.secondaryColor.size() == n;
     for (std::size_t i = 0; i < n; ++i) {
       const glm::vec4& c = batch.color[i];
+      const glm::vec3 s = haveSecondary ? batch.secondaryColor[i] : glm::vec3(0.0f);
       setColors(sv.win[i],
                 glm::vec4(clampColor(c.r), clampColor(c.g), clampColor(c.b), clampColor(c.a)),
-                glm::vec3(0.0f));
+                glm::vec3(clampColor(s.r), clampColor(s.g), clampColor(s.b)));
     }
   } else {
     for (std::size_t i = 0; i < n; ++i) setColors(sv.win[i], glm::vec4(1.0f), glm::vec3(0.0f));
   }
-  for (std::size_t i = 0; i < n; ++i) sv.win[i].v[raster::kFog] = 0.0f;
+  setFog(plan.fog, batch, sv);
+  if (plan.pointAttenuation) setPointSizes(plan, sv);
   // Only the live units' coordinates: the rasterizer reads no others.
   if (plan.texcoord.liveUnits) texCoordVertices(plan, batch, sv.eye, texScratch, sv.win);
   for (std::size_t i = 0; i < n; ++i)
@@ -82,7 +104,8 @@ void Pipeline::Impl::draw(const VertexPlan& plan, Primitive prim, const VertexBa
                           PrimitiveSink& sink) {
   const std::size_t n = batch.size();
   if (n == 0) return;
-  const bool needEye = plan.lighting || plan.clipPlaneMask != 0 || plan.texcoord.needEye;
+  const bool needEye = plan.lighting || plan.clipPlaneMask != 0 || plan.texcoord.needEye ||
+                       plan.pointAttenuation || (plan.fog.enabled && !plan.fog.fromCoordinate);
   transformVertices(plan, batch, needEye, sv);
   shade(plan, batch);
   assemble(prim, uint32_t(n), assembly);

@@ -64,6 +64,12 @@ struct VertexPlan {
 
   TexCoordPlan texcoord;  // texgen and texture matrices of the live units (issue 4)
   FogPlan fog;            // fog coordinate source and per-vertex fog (issue 5)
+  // Point size distance attenuation (GL 1.4 point parameters): the derived size
+  // size * sqrt(1 / (a + b d + c d^2)), d the eye distance, clamped to
+  // [pointSizeMin, pointSizeMax], goes into raster::Vertex::pointSize.
+  bool pointAttenuation = false;
+  glm::vec3 pointDistanceAttenuation{1, 0, 0};
+  float pointSize = 1, pointSizeMin = 1, pointSizeMax = 64;
 
   // Viewport and depth range.
   int viewportX = 0, viewportY = 0, viewportW = 0, viewportH = 0;

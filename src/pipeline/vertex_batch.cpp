@@ -6,6 +6,8 @@ void VertexBatch::clear() {
   position.clear();
   color.clear();
   normal.clear();
+  secondaryColor.clear();
+  fogCoord.clear();
   for (auto& t : texcoord) t.clear();
   edgeFlag.clear();
   materialIndex.clear();

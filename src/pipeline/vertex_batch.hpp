@@ -25,6 +25,8 @@ struct VertexBatch {
   std::vector<glm::vec4> position;                                // object coordinates
   std::vector<glm::vec4> color;                                   // current colour at the vertex
   std::vector<glm::vec3> normal;                                  // current normal at the vertex
+  std::vector<glm::vec3> secondaryColor;  // current secondary colour (GL 1.4) at the vertex
+  std::vector<float> fogCoord;            // current fog coordinate (GL 1.4) at the vertex
   std::array<std::vector<glm::vec4>, kMaxTextureUnits> texcoord;  // texcoordUnits' only
   std::vector<uint8_t> edgeFlag;
 

@@ -77,7 +77,8 @@ bool sized(std::size_t have, const Framebuffer& fb, int comps) {
 void clear(Framebuffer& fb, const ClearRequest& req) {
   const RectI r = clearRect(fb, req);
   if (r.w <= 0 || r.h <= 0) return;
-  if (req.color) clearColor(fb.color, r, req);
+  if (req.color && (req.drawBuffers & kDrawFront)) clearColor(fb.color, r, req);
+  if (req.color && (req.drawBuffers & kDrawBack)) clearColor(fb.back, r, req);
   if (req.depth && req.depthWrite && fb.depth.bits > 0 && sized(fb.depth.values.size(), fb, 1)) {
     const uint32_t z = quantizeDepth(req.depthValue, fb.depth.maxValue());
     fillRect(fb.depth.values, fb.width(), 1, r, &z);

@@ -1,9 +1,13 @@
-// The span stages: polygon stipple, depth test, colour sum, colour mask and write.
+// The fragment chain in GL 1.5 order (§3.8-4.1): polygon stipple, texturing,
+// colour sum, fog, coverage, alpha test, stencil, depth, then per draw buffer
+// blending or the logic op, colour mask and write. Dithering has no stage: see
+// DESIGN.md ("Fragment operations (as built)").
 #include "raster/fragment_stages.hpp"
 
 #include <algorithm>
 
 #include "raster/color_format.hpp"
+#include "raster/fragment_ops_stages.hpp"
 #include "raster/framebuffer_access.hpp"
 #include "raster/texture_stages.hpp"
 
@@ -19,8 +23,7 @@ void polygonStippleStage(FragmentContext& ctx, Span& s) {
 }
 
 // GL 1.5 §3.9: with the colour sum on, the secondary RGB is added to the
-// primary colour and the sum clamped to [0,1]. It only changes colour, so it
-// runs after the depth test, on the fragments that survived.
+// primary colour and the sum clamped to [0,1].
 void colorSumStage(FragmentContext&, Span& s) {
   for (int c = 0; c < 3; ++c) {
     float* primary = s.var[kColorR + c];
@@ -29,57 +32,9 @@ void colorSumStage(FragmentContext&, Span& s) {
   }
 }
 
-template <CompareFunc F>
-inline bool depthPasses(uint32_t frag, uint32_t stored) {
-  if constexpr (F == CompareFunc::Never) return false;
-  if constexpr (F == CompareFunc::Less) return frag < stored;
-  if constexpr (F == CompareFunc::Equal) return frag == stored;
-  if constexpr (F == CompareFunc::LEqual) return frag <= stored;
-  if constexpr (F == CompareFunc::Greater) return frag > stored;
-  if constexpr (F == CompareFunc::NotEqual) return frag != stored;
-  if constexpr (F == CompareFunc::GEqual) return frag >= stored;
-  return true;
-}
-
-template <CompareFunc F, bool Write>
-void depthStage(FragmentContext& ctx, Span& s) {
-  uint32_t* d =
-      ctx.fb->depth.values.data() + static_cast<std::ptrdiff_t>(s.y) * ctx.fb->width() + s.x;
-  for (int i = 0; i < s.count; ++i) {
-    const bool pass = s.live[i] && depthPasses<F>(s.z[i], d[i]);
-    if constexpr (Write) {
-      if (pass) d[i] = s.z[i];
-    }
-    s.live[i] = pass ? 1 : 0;
-  }
-}
-
-template <bool Write>
-SpanStage depthStageFor(CompareFunc f) {
-  switch (f) {
-    case CompareFunc::Never:
-      return &depthStage<CompareFunc::Never, Write>;
-    case CompareFunc::Less:
-      return &depthStage<CompareFunc::Less, Write>;
-    case CompareFunc::Equal:
-      return &depthStage<CompareFunc::Equal, Write>;
-    case CompareFunc::LEqual:
-      return &depthStage<CompareFunc::LEqual, Write>;
-    case CompareFunc::Greater:
-      return &depthStage<CompareFunc::Greater, Write>;
-    case CompareFunc::NotEqual:
-      return &depthStage<CompareFunc::NotEqual, Write>;
-    case CompareFunc::GEqual:
-      return &depthStage<CompareFunc::GEqual, Write>;
-    case CompareFunc::Always:
-      break;
-  }
-  return &depthStage<CompareFunc::Always, Write>;
-}
-
-template <ColorFormat F, unsigned Mask, bool Clamp>
+template <ColorFormat F, unsigned Mask, bool Clamp, bool Count>
 void colorWriteStage(FragmentContext& ctx, Span& s) {
-  uint8_t* p = pixelRow(ctx.fb->color, s.y) + static_cast<std::ptrdiff_t>(s.x) * bytesPerPixel(F);
+  uint8_t* p = pixelRow(*ctx.target, s.y) + static_cast<std::ptrdiff_t>(s.x) * bytesPerPixel(F);
   const float* r = s.var[kColorR];
   const float* g = s.var[kColorG];
   const float* b = s.var[kColorB];
@@ -90,7 +45,7 @@ void colorWriteStage(FragmentContext& ctx, Span& s) {
     storePixel<F, Mask, Clamp>(p, r[i], g[i], b[i], a[i]);
     ++n;
   }
-  ctx.written += n;
+  if constexpr (Count) ctx.written += n;
 }
 
 // All colour channels masked off: fragments still count (and wrote depth).
@@ -100,24 +55,55 @@ void countStage(FragmentContext& ctx, Span& s) {
   ctx.written += n;
 }
 
-SpanStage colorWriteFor(const ColorBuffer& cb, const std::array<bool, 4>& mask) {
+// The effective colour mask for a buffer: 0 when nothing is stored.
+unsigned writeMaskFor(const ColorBuffer& cb, const std::array<bool, 4>& mask) {
   unsigned m = 0;
   for (unsigned i = 0; i < 4; ++i)
     if (mask[i]) m |= 1u << i;
   // Channels the format does not store are not worth a masked path.
   if (cb.alphaBits() == 0) m |= 8u;
   if ((m & 7u) == 0 && cb.alphaBits() == 0) m = 0;
-  if (m == 0 || cb.base == nullptr) return &countStage;
+  return cb.base == nullptr ? 0u : m;
+}
+
+// `count`: this write counts the fragments (the first draw buffer's).
+template <bool Count>
+SpanStage colorWriteFor(const ColorBuffer& cb, unsigned m) {
   return withFormat(cb.format, [&](auto f) {
     constexpr ColorFormat F = decltype(f)::value;
     return withMask(m, [&](auto mk) -> SpanStage {
       constexpr unsigned M = decltype(mk)::value;
       if constexpr (F == ColorFormat::RGBA32F) {
-        if (!cb.clampFloat) return &colorWriteStage<F, M, false>;
+        if (!cb.clampFloat) return &colorWriteStage<F, M, false, Count>;
       }
-      return &colorWriteStage<F, M, true>;
+      return &colorWriteStage<F, M, true, Count>;
     });
   });
+}
+
+// GL_FRONT_AND_BACK: blending and the logic op run once per buffer on the
+// same incoming colour, kept aside while the front buffer is written.
+void frontOfTwo(FragmentContext& ctx, Span& s) {
+  for (int c = 0; c < 4; ++c) std::copy_n(s.var[kColorR + c], s.count, s.savedColor[c]);
+  ctx.target = &ctx.fb->color;
+}
+
+void backOfTwo(FragmentContext& ctx, Span& s) {
+  for (int c = 0; c < 4; ++c) std::copy_n(s.savedColor[c], s.count, s.var[kColorR + c]);
+  ctx.target = &ctx.fb->back;
+}
+
+// Blending, logic op and write for one colour buffer.
+template <bool Count>
+void appendColorStages(FragmentChain& chain, const FragmentPlan& frag, const ColorBuffer& cb,
+                       unsigned mask) {
+  const FragmentOpsPlan& ops = frag.ops;
+  if (ops.logicOpEnabled) {
+    if (const SpanStage logic = logicOpStageFor(cb.format, ops.logicOp)) chain.add(logic);
+  } else if (ops.blend.enabled) {
+    chain.add(blendStageFor(cb.format, ops.blend.equation));
+  }
+  chain.add(colorWriteFor<Count>(cb, mask));
 }
 
 }  // namespace
@@ -128,17 +114,49 @@ bool chainNeedsDepth(const FragmentPlan& frag, const Framebuffer& fb) {
   return frag.depthTest && fb.depth.bits > 0 && fb.depth.values.size() >= pixels;
 }
 
+bool chainNeedsStencil(const FragmentPlan& frag, const Framebuffer& fb) {
+  const auto pixels = static_cast<std::size_t>(std::max(fb.width(), 0)) *
+                      static_cast<std::size_t>(std::max(fb.height(), 0));
+  return frag.ops.stencil.enabled && fb.stencil.bits > 0 && fb.stencil.values.size() >= pixels;
+}
+
+const ColorBuffer* firstDrawBuffer(const FragmentPlan& frag, const Framebuffer& fb) {
+  if (frag.ops.drawBuffers & kDrawFront) return &fb.color;
+  if ((frag.ops.drawBuffers & kDrawBack) && fb.back.base != nullptr) return &fb.back;
+  return nullptr;
+}
+
 FragmentChain buildFragmentChain(const FragmentPlan& frag, const Framebuffer& fb,
                                  const ChainOptions& opts) {
+  const FragmentOpsPlan& ops = frag.ops;
   FragmentChain chain;
   if (opts.polygonStipple) chain.add(&polygonStippleStage);
   if (frag.texture.liveUnits) appendTextureStages(chain, frag.texture);
+  if (frag.colorSum) chain.add(&colorSumStage);
+  if (ops.fog.enabled) chain.add(fogStageFor(ops.fog));
+  if (opts.coverage) chain.add(coverageStage());
+  if (ops.alpha.enabled) chain.add(alphaTestStageFor(ops.alpha.func));
+  const bool stencil = chainNeedsStencil(frag, fb);
+  if (stencil) chain.add(stencilTestStageFor(ops.stencil.func));
   // GL: with no depth buffer the depth test always passes and nothing is written.
   if (chainNeedsDepth(frag, fb))
-    chain.add(frag.depthWrite ? depthStageFor<true>(frag.depthFunc)
-                              : depthStageFor<false>(frag.depthFunc));
-  if (frag.colorSum) chain.add(&colorSumStage);
-  chain.add(colorWriteFor(fb.color, frag.colorMask));
+    chain.add(depthStageFor(frag.depthFunc, frag.depthWrite, stencil));
+  else if (stencil)
+    chain.add(stencilPassStage());
+
+  const ColorBuffer* first = firstDrawBuffer(frag, fb);
+  const unsigned mask = first ? writeMaskFor(*first, frag.colorMask) : 0u;
+  if (mask == 0) {
+    chain.add(&countStage);  // nothing to store: skip blending and the logic op
+  } else if ((ops.drawBuffers & kDrawFrontAndBack) == kDrawFrontAndBack &&
+             fb.back.base != nullptr) {
+    chain.add(&frontOfTwo);
+    appendColorStages<true>(chain, frag, fb.color, mask);
+    chain.add(&backOfTwo);
+    appendColorStages<false>(chain, frag, fb.back, writeMaskFor(fb.back, frag.colorMask));
+  } else {
+    appendColorStages<true>(chain, frag, *first, mask);
+  }
   return chain;
 }
 

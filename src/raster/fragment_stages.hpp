@@ -9,10 +9,11 @@ namespace softgl::raster {
 
 struct ChainOptions {
   bool polygonStipple = false;  // only for polygons
+  bool coverage = false;        // smooth primitives: alpha times Span::coverage
 };
 
-// Appends the stages, in GL order: polygon stipple -> depth test -> colour
-// mask and write (which also counts the surviving fragments). Ownership and
+// Appends the stages, in GL order (see fragment_stages.cpp); the first colour
+// write (or a count stage) counts the fragments that passed every test. Ownership and
 // scissor are not stages: primitives only emit fragments inside the clip
 // rectangle (framebuffer intersected with the scissor box).
 FragmentChain buildFragmentChain(const FragmentPlan& frag, const Framebuffer& fb,
@@ -20,5 +21,7 @@ FragmentChain buildFragmentChain(const FragmentPlan& frag, const Framebuffer& fb
 
 // Does the chain read Span::z (a depth stage is present)?
 bool chainNeedsDepth(const FragmentPlan& frag, const Framebuffer& fb);
+// The colour buffer the chain writes first (null: none); FragmentContext::target.
+const ColorBuffer* firstDrawBuffer(const FragmentPlan& frag, const Framebuffer& fb);
 
 }  // namespace softgl::raster

@@ -5,6 +5,8 @@
 
 #include "raster/framebuffer.hpp"
 
+#include "raster/color_format.hpp"
+
 namespace softgl::raster {
 namespace {
 
@@ -67,6 +69,14 @@ bool Framebuffer::resizeAncillary() {
     resizeTo(depth.values, depth.bits, pixels);
     resizeTo(stencil.values, stencil.bits, pixels);
     resizeTo(accum.values, accum.bits, pixels * 4);
+    if (ownBack) {
+      const auto bpp = static_cast<std::size_t>(bytesPerPixel(color.format));
+      backStore_.assign(pixels * bpp, 0);
+      back = color;
+      back.base = pixels ? backStore_.data() : nullptr;
+      back.rowBytes = static_cast<std::ptrdiff_t>(w * bpp);
+      back.yUp = true;
+    }
   } catch (const std::bad_alloc&) {
     return false;
   } catch (const std::length_error&) {

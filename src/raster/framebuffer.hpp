@@ -41,16 +41,42 @@ struct AccumBuffer {
   std::vector<float> values;
 };
 
+// The colour buffers a draw or a clear goes to (GL 1.5 §4.2.1), as a bitmask.
+enum DrawBuffers : uint8_t {
+  kDrawNone = 0,
+  kDrawFront = 1,
+  kDrawBack = 2,
+  kDrawFrontAndBack = kDrawFront | kDrawBack,
+};
+
 struct Framebuffer {
-  ColorBuffer color;
+  ColorBuffer color;  // the front (left) colour buffer
+  // The back (left) colour buffer of a double-buffered drawable; base is null
+  // when single-buffered. The platform may point it at its own memory; with
+  // `ownBack` resizeAncillary() allocates it here, in color's format and size.
+  ColorBuffer back;
+  bool ownBack = false;
+  // glReadBuffer's choice (GL_BACK*), kept here by the state layer so every
+  // reader (glReadPixels, glCopyPixels, glAccum) follows it.
+  bool readBack = false;
   DepthBuffer depth;
   StencilBuffer stencil;
   AccumBuffer accum;
   int width() const { return color.width; }
   int height() const { return color.height; }
-  // (Re)allocate depth/stencil/accum to the colour buffer's size, keeping bits.
-  // Returns false if the allocation would exceed the memory bound.
+  bool doubleBuffered() const { return ownBack || back.base != nullptr; }
+  // The buffer glReadBuffer selects: the back one if asked and present.
+  const ColorBuffer& readBuffer(bool fromBack) const {
+    return fromBack && back.base != nullptr ? back : color;
+  }
+  const ColorBuffer& readBuffer() const { return readBuffer(readBack); }
+  // (Re)allocate depth/stencil/accum (and an owned back buffer) to the colour
+  // buffer's size, keeping bits. Returns false if the allocation would exceed
+  // the memory bound.
   bool resizeAncillary();
+
+ private:
+  std::vector<uint8_t> backStore_;  // the back buffer's memory when ownBack
 };
 
 }  // namespace softgl::raster

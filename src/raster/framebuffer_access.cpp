@@ -6,16 +6,23 @@
 namespace softgl::raster {
 
 std::array<float, 4> readColor(const Framebuffer& fb, int x, int y) {
-  const ColorBuffer& cb = fb.color;
+  return readColor(fb.readBuffer(), x, y);
+}
+
+void writeColor(Framebuffer& fb, int x, int y, const std::array<float, 4>& c,
+                const std::array<bool, 4>& mask) {
+  writeColor(fb.color, x, y, c, mask);
+}
+
+std::array<float, 4> readColor(const ColorBuffer& cb, int x, int y) {
   return withFormat(cb.format, [&](auto f) {
     constexpr ColorFormat F = decltype(f)::value;
     return loadPixel<F>(pixelRow(cb, y) + static_cast<std::ptrdiff_t>(x) * bytesPerPixel(F));
   });
 }
 
-void writeColor(Framebuffer& fb, int x, int y, const std::array<float, 4>& c,
+void writeColor(const ColorBuffer& cb, int x, int y, const std::array<float, 4>& c,
                 const std::array<bool, 4>& mask) {
-  const ColorBuffer& cb = fb.color;
   const unsigned m =
       (mask[0] ? 1u : 0u) | (mask[1] ? 2u : 0u) | (mask[2] ? 4u : 0u) | (mask[3] ? 8u : 0u);
   withFormat(cb.format, [&](auto f) {

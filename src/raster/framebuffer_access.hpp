@@ -18,10 +18,15 @@ inline uint8_t* pixelRow(const ColorBuffer& cb, int y) {
   return static_cast<uint8_t*>(cb.base) + static_cast<std::ptrdiff_t>(row) * cb.rowBytes;
 }
 
-// Colour as floats RGBA; channels the format lacks read as 1 (alpha).
+// Colour as floats RGBA; channels the format lacks read as 1 (alpha). The
+// Framebuffer form reads the buffer glReadBuffer selected (fb.readBuffer()).
+std::array<float, 4> readColor(const ColorBuffer& cb, int x, int y);
 std::array<float, 4> readColor(const Framebuffer& fb, int x, int y);
 // Stores colour c (rounded to nearest for fixed-point formats) into the
-// channels whose mask entry is true.
+// channels whose mask entry is true. The Framebuffer form writes the front
+// buffer.
+void writeColor(const ColorBuffer& cb, int x, int y, const std::array<float, 4>& c,
+                const std::array<bool, 4>& mask = {true, true, true, true});
 void writeColor(Framebuffer& fb, int x, int y, const std::array<float, 4>& c,
                 const std::array<bool, 4>& mask = {true, true, true, true});
 

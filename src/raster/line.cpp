@@ -8,6 +8,7 @@
 // the fragments are: one per column centre in [ua, ub) (half-open in the
 // direction of travel), plus the pixel whose diamond holds pa if its centre
 // lies behind pa, minus the pixel whose diamond holds pb.
+#include <algorithm>
 #include <cmath>
 
 #include "raster/fragment_values.hpp"
@@ -41,6 +42,7 @@ void Rasterizer::line(const Vertex& a, const Vertex& b, float depthOffset) {
   if (!std::isfinite(depthOffset)) return;
   const double dx = double{b.x} - double{a.x}, dy = double{b.y} - double{a.y};
   if (dx == 0 && dy == 0) return;
+  if (prim_.lineSmooth) return smoothLine(a, b, depthOffset);
   const float wf = std::isfinite(prim_.lineWidth) ? prim_.lineWidth : 1.0f;
   const int width = std::clamp(static_cast<int>(std::nearbyint(wf)), 1, 4096);
   const bool xMajor = std::fabs(dx) >= std::fabs(dy);
@@ -86,7 +88,7 @@ void Rasterizer::line(const Vertex& a, const Vertex& b, float depthOffset) {
           for (int i = i0; i <= i1; ++i)
             if (buf[i].c >= cl && buf[i].c <= cr)
               putFragment(s, buf[i].c - cl, buf[i].f, varyings_, needZ_, depthMax_);
-          runSpan(otherChain_);
+          runSpan(lineChain_);
         }
         i0 = i1 + 1;
       }
@@ -98,7 +100,7 @@ void Rasterizer::line(const Vertex& a, const Vertex& b, float depthOffset) {
         s.y = buf[i].c;
         s.count = xr - xl + 1;
         for (int j = 0; j < s.count; ++j) putFragment(s, j, buf[i].f, varyings_, needZ_, depthMax_);
-        runSpan(otherChain_);
+        runSpan(lineChain_);
       }
     }
     count = 0;
@@ -159,6 +161,61 @@ void Rasterizer::line(const Vertex& a, const Vertex& b, float depthOffset) {
     }
   }
   flush();
+}
+
+// Antialiased lines (GL 1.5 §3.4.4): the rectangle of the line's width
+// (not rounded) centred on the segment, from a to b. A pixel's coverage is
+// approximated by how far its centre lies inside, per axis of the rectangle:
+// clamp(w/2 + 1/2 - |across|) * clamp(along + 1/2) * clamp(length - along + 1/2).
+// The stipple is applied by the distance along the segment; the counter then
+// runs on by the segment's length.
+void Rasterizer::smoothLine(const Vertex& a, const Vertex& b, float depthOffset) {
+  const double ax = a.x, ay = a.y;
+  const double dx = double{b.x} - ax, dy = double{b.y} - ay;
+  const double len = std::sqrt(dx * dx + dy * dy);
+  if (!(len > 0) || !std::isfinite(len)) return;
+  const double ux = dx / len, uy = dy / len;
+  const double wf = std::isfinite(prim_.lineWidth) ? prim_.lineWidth : 1.0f;
+  const double hw = std::clamp(wf, 0.0, 4096.0) * 0.5;
+  const double reach = hw + 1.0;
+  const double cx0 = clip_.x, cy0 = clip_.y;
+  const double xl = std::max(std::floor(std::min(ax, double{b.x}) - reach), cx0);
+  const double xr = std::min(std::ceil(std::max(ax, double{b.x}) + reach), cx0 + clip_.w - 1);
+  const double yl = std::max(std::floor(std::min(ay, double{b.y}) - reach), cy0);
+  const double yr = std::min(std::ceil(std::max(ay, double{b.y}) + reach), cy0 + clip_.h - 1);
+  const SegmentInterpolator interp{&a,         &b, varyings_, prim_.flatShade, prim_.perspective,
+                                   depthOffset};
+  const int factor = std::clamp(prim_.lineStippleFactor, 1, 256);
+  const unsigned pattern = prim_.lineStipplePattern;
+  const int start = stippleCounter_;
+  if (prim_.lineStipple)
+    stippleCounter_ = static_cast<int>(std::fmod(start + std::ceil(len), 16.0 * factor));
+  if (xl > xr || yl > yr) return;
+  FragmentValues f;
+  Span& s = span_;
+  for (int y = static_cast<int>(yl); y <= static_cast<int>(yr); ++y) {
+    for (int x = static_cast<int>(xl); x <= static_cast<int>(xr); x += Span::kMax) {
+      s.x = x;
+      s.y = y;
+      s.count = std::min(Span::kMax, static_cast<int>(xr) - x + 1);
+      for (int i = 0; i < s.count; ++i) {
+        const double px = x + i + 0.5 - ax, py = y + 0.5 - ay;
+        const double along = px * ux + py * uy, across = std::fabs(px * uy - py * ux);
+        double c = std::clamp(hw + 0.5 - across, 0.0, 1.0) * std::clamp(along + 0.5, 0.0, 1.0) *
+                   std::clamp(len - along + 0.5, 0.0, 1.0);
+        if (prim_.lineStipple && c > 0) {
+          const double n = std::floor(std::clamp(along, 0.0, len)) + start;
+          const auto bit = static_cast<int>(std::fmod(n / factor, 16.0));
+          if (!((pattern >> bit) & 1u)) c = 0;
+        }
+        interp.at(std::clamp(along / len, 0.0, 1.0), f);
+        putFragment(s, i, f, varyings_, needZ_, depthMax_);
+        s.live[i] = c > 0.0 ? 1 : 0;
+        s.coverage[i] = static_cast<float>(c);
+      }
+      runSpan(lineChain_);
+    }
+  }
 }
 
 }  // namespace softgl::raster

@@ -10,8 +10,6 @@
 
 namespace softgl::raster {
 
-enum class CompareFunc : uint8_t { Never, Less, Equal, LEqual, Greater, NotEqual, GEqual, Always };
-
 struct RectI {
   int x = 0, y = 0, w = 0, h = 0;
 };
@@ -35,7 +33,10 @@ struct PrimitivePlan {
   bool flatShade = false;   // varyings are taken from the first vertex passed, not interpolated
   bool perspective = true;  // perspective-correct varyings (GL_PERSPECTIVE_CORRECTION_HINT)
   float pointSize = 1;      // already clamped to the supported range
-  float lineWidth = 1;      // already clamped to the supported range
+  bool pointSizePerVertex = false;  // distance attenuation: use Vertex::pointSize
+  // Antialiased (coverage) rasterization of points, lines, polygons (GL 1.5 §3.3.2, 3.4.3).
+  bool pointSmooth = false, lineSmooth = false, polygonSmooth = false;
+  float lineWidth = 1;  // already clamped to the supported range
   bool lineStipple = false;
   int lineStippleFactor = 1;  // 1..256
   uint16_t lineStipplePattern = 0xFFFF;

@@ -1,6 +1,11 @@
-// Non-antialiased points, GL 1.5 §3.3: a square of the rounded size; odd
+// Points, GL 1.5 §3.3. Non-antialiased: a square of the rounded size; odd
 // sizes centre on the pixel holding the point, even sizes on the nearest
-// pixel corner. Every fragment takes the vertex's values.
+// pixel corner. Antialiased: the disc of diameter `size` (not rounded) around
+// the point; each pixel's coverage is approximated by how far its centre lies
+// inside the circle, clamp(r + 1/2 - distance, 0, 1), which is the exact
+// area fraction for a straight edge crossing the pixel horizontally. Every
+// fragment takes the vertex's values.
+#include <algorithm>
 #include <cmath>
 
 #include "raster/fragment_values.hpp"
@@ -13,7 +18,9 @@ void Rasterizer::point(const Vertex& p, float depthOffset) {
   if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) ||
       !std::isfinite(depthOffset))
     return;
-  const float sf = std::isfinite(prim_.pointSize) ? prim_.pointSize : 1.0f;
+  const float derived = prim_.pointSizePerVertex ? p.pointSize : prim_.pointSize;
+  const float sf = std::isfinite(derived) ? derived : 1.0f;
+  if (prim_.pointSmooth) return smoothPoint(p, sf, depthOffset);
   const int size = std::clamp(static_cast<int>(std::nearbyint(sf)), 1, 4096);
   const double bias = (size % 2 == 0) ? 0.5 : 0.0;
   const double fx = std::floor(double{p.x} + bias) - size / 2;
@@ -33,7 +40,37 @@ void Rasterizer::point(const Vertex& p, float depthOffset) {
       s.y = y;
       s.count = std::min(Span::kMax, static_cast<int>(xr) - x + 1);
       for (int i = 0; i < s.count; ++i) putFragment(s, i, f, varyings_, needZ_, depthMax_);
-      runSpan(otherChain_);
+      runSpan(pointChain_);
+    }
+  }
+}
+
+void Rasterizer::smoothPoint(const Vertex& p, float size, float depthOffset) {
+  const double r = std::clamp(double{size}, 0.0, 4096.0) * 0.5;
+  const double cx = p.x, cy = p.y;
+  const double cx0 = clip_.x, cy0 = clip_.y;
+  const double xl = std::max(std::floor(cx - r - 0.5), cx0);
+  const double xr = std::min(std::ceil(cx + r + 0.5), cx0 + clip_.w - 1);
+  const double yl = std::max(std::floor(cy - r - 0.5), cy0);
+  const double yr = std::min(std::ceil(cy + r + 0.5), cy0 + clip_.h - 1);
+  if (xl > xr || yl > yr) return;
+  FragmentValues f;
+  f.z = double{p.z} + double{depthOffset};
+  std::copy_n(p.v.begin(), varyings_, f.v);
+  Span& s = span_;
+  for (int y = static_cast<int>(yl); y <= static_cast<int>(yr); ++y) {
+    for (int x = static_cast<int>(xl); x <= static_cast<int>(xr); x += Span::kMax) {
+      s.x = x;
+      s.y = y;
+      s.count = std::min(Span::kMax, static_cast<int>(xr) - x + 1);
+      for (int i = 0; i < s.count; ++i) {
+        const double dx = x + i + 0.5 - cx, dy = y + 0.5 - cy;
+        const double c = std::clamp(r + 0.5 - std::sqrt(dx * dx + dy * dy), 0.0, 1.0);
+        putFragment(s, i, f, varyings_, needZ_, depthMax_);
+        s.live[i] = c > 0.0 ? 1 : 0;
+        s.coverage[i] = static_cast<float>(c);
+      }
+      runSpan(pointChain_);
     }
   }
 }

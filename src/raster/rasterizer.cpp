@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "raster/fragment_ops_stages.hpp"
 #include "raster/fragment_stages.hpp"
 
 namespace softgl::raster {
@@ -22,11 +23,17 @@ void Rasterizer::begin(const PrimitivePlan& prim, const FragmentPlan& frag, Fram
              static_cast<int>(std::max<int64_t>(y1 - y0, 0))};
   }
   fctx_.fb = &fb;
+  fctx_.ops = &frag_.ops;
+  fctx_.target = firstDrawBuffer(frag_, fb);
+  if (frag.ops.stencil.enabled) buildStencilUpdate(frag.ops.stencil, fctx_.stencilUpdate);
   fctx_.polygonStipple = prim.polygonStipplePattern;
   fctx_.written = 0;
   fctx_.texture = &frag_.texture;
-  polygonChain_ = buildFragmentChain(frag, fb, {.polygonStipple = prim.polygonStipple});
-  otherChain_ = buildFragmentChain(frag, fb, {.polygonStipple = false});
+  polygonChain_ = buildFragmentChain(
+      frag, fb, {.polygonStipple = prim.polygonStipple, .coverage = prim.polygonSmooth});
+  lineChain_ = buildFragmentChain(frag, fb, {.polygonStipple = false, .coverage = prim.lineSmooth});
+  pointChain_ =
+      buildFragmentChain(frag, fb, {.polygonStipple = false, .coverage = prim.pointSmooth});
   needZ_ = chainNeedsDepth(frag, fb);
   depthMax_ = fb.depth.maxValue();
   varyings_ = std::clamp(prim.varyingCount, 4, static_cast<int>(kVaryingCount));

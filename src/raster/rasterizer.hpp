@@ -49,18 +49,21 @@ class Rasterizer {
   // Chosen in begin(): the stage chains for polygons and for lines/points
   // (no polygon stipple), what they read, and where fragments may land.
   FragmentContext fctx_;
-  FragmentChain polygonChain_, otherChain_;
+  FragmentChain polygonChain_, lineChain_, pointChain_;
   RectI clip_;             // framebuffer ∩ scissor box; primitives emit only inside it
   bool needZ_ = false;     // a depth stage reads Span::z
   int varyings_ = 4;       // varying slots filled per fragment (at least the colour)
   uint32_t depthMax_ = 0;  // largest depth buffer value
   Span span_;              // reused for every span: nothing is allocated per draw
   void runSpan(const FragmentChain& chain);
+  void smoothPoint(const Vertex& p, float size, float depthOffset);
+  void smoothLine(const Vertex& a, const Vertex& b, float depthOffset);
 };
 
 // Whole-buffer operations.
 struct ClearRequest {
   bool color = false, depth = false, stencil = false, accum = false;
+  uint8_t drawBuffers = kDrawFront;  // the colour buffers cleared (DrawBuffers bits)
   std::array<float, 4> colorValue{};
   double depthValue = 1.0;
   uint32_t stencilValue = 0;

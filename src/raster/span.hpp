@@ -26,14 +26,26 @@ struct Span {
   // The colour before the first environment stage, kept only when a later
   // unit's combine reads GL_PRIMARY_COLOR.
   alignas(32) float primary[4][kMax];
+  // Fraction of the pixel a smooth primitive covers (only with
+  // FragmentOpsPlan::coverage), and the colour kept while a fragment is
+  // written to the first of two draw buffers (GL_FRONT_AND_BACK).
+  alignas(32) float coverage[kMax];
+  alignas(32) float savedColor[4][kMax];
 };
+
+struct FragmentOpsPlan;
 
 // What the span stages read; copied from the plan in Rasterizer::begin().
 struct FragmentContext {
   Framebuffer* fb = nullptr;
+  const ColorBuffer* target = nullptr;  // the draw buffer blend/logic op/write use
+  const FragmentOpsPlan* ops = nullptr;
   std::array<uint32_t, 32> polygonStipple{};
   const TexturePlan* texture = nullptr;  // the rasterizer's copy of FragmentPlan::texture
-  uint64_t written = 0;                  // fragments that reached the colour write
+  // New stencil value for each stored value, after fail / zfail / zpass, with
+  // the write mask applied: the stencil stages look values up, no op switch.
+  std::array<std::array<uint8_t, 256>, 3> stencilUpdate{};
+  uint64_t written = 0;  // fragments that passed every test (alpha, stencil, depth)
 };
 
 using SpanStage = void (*)(FragmentContext&, Span&);

@@ -25,6 +25,9 @@ struct Vertex {
   float x = 0, y = 0;  // window coordinates, pixel centres at half-integers
   float z = 0;         // window depth in [0,1] (after glDepthRange)
   float invW = 1;      // 1/w_clip, for perspective-correct interpolation
+  // Derived point size (GL 1.4 point parameters), read only when
+  // PrimitivePlan::pointSizePerVertex.
+  float pointSize = 1;
   std::array<float, kVaryingCount> v{};
 };
 

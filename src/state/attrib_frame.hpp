@@ -3,6 +3,7 @@
 #include <array>
 #include <vector>
 
+#include "state/fragment_ops_state.hpp"
 #include "state/state_groups.hpp"
 #include "state/texture_env_state.hpp"
 
@@ -41,6 +42,9 @@ struct AttribFrame {
   // texgen enables of every unit.
   TextureEnvState textureEnv;
   std::array<std::array<bool, 4>, kMaxTextureUnits> texGenEnabled{};
+  // GL_FOG_BIT: fog; GL_COLOR_BUFFER_BIT: alpha, blend, logic op;
+  // GL_POINT_BIT: point parameters.
+  FragmentOpsState fragmentOps;
 };
 
 }  // namespace softgl::state

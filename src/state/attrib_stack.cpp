@@ -1,12 +1,13 @@
 #include "state/attrib_stack.hpp"
 
 #include "state/enables.hpp"
+#include "state/fragment_state.hpp"
 #include "state/gl_checks.hpp"
 
 namespace softgl::state {
 
-// GL_FOG_BIT, GL_EVAL_BIT and GL_MULTISAMPLE_BIT are accepted; their state
-// does not exist yet (later issues), so there is nothing of theirs to save.
+// GL_EVAL_BIT and GL_MULTISAMPLE_BIT are accepted; their state does not
+// exist yet (later issues), so there is nothing of theirs to save.
 // When that state arrives it must be added to AttribFrame and to both
 // functions below.
 
@@ -44,6 +45,7 @@ void pushAttrib(Context& ctx, GLbitfield mask) {
     f.activeTexture = ctx.transform.activeTexture;
     f.textureEnv = ctx.texture.env;
   }
+  if (mask & (GL_FOG_BIT | GL_COLOR_BUFFER_BIT | GL_POINT_BIT)) f.fragmentOps = ctx.fragmentOps;
 }
 
 void popAttrib(Context& ctx) {
@@ -92,6 +94,15 @@ void popAttrib(Context& ctx) {
     ctx.transform.activeTexture = f.activeTexture;
     ctx.texture.env = f.textureEnv;
   }
+  FragmentOpsState& ops = ctx.fragmentOps;
+  if (mask & GL_FOG_BIT) ops.fog = f.fragmentOps.fog;
+  if (mask & GL_COLOR_BUFFER_BIT) {
+    ops.alpha = f.fragmentOps.alpha;
+    ops.blend = f.fragmentOps.blend;
+    ops.logicOp = f.fragmentOps.logicOp;
+  }
+  if (mask & GL_POINT_BIT) ops.pointParams = f.fragmentOps.pointParams;
+  if (mask & (GL_PIXEL_MODE_BIT | GL_COLOR_BUFFER_BIT)) syncReadBuffer(ctx);
   ctx.attribStack.pop_back();
   ctx.dirty |= kDirtyAll & ~static_cast<uint32_t>(kDirtyFramebuffer);
 }

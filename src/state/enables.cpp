@@ -39,6 +39,12 @@ constexpr GLenum kCapabilities[] = {
     GL_CLIP_PLANE3,
     GL_CLIP_PLANE4,
     GL_CLIP_PLANE5,
+    GL_ALPHA_TEST,
+    GL_BLEND,
+    GL_FOG,
+    GL_COLOR_LOGIC_OP,
+    GL_INDEX_LOGIC_OP,
+    GL_COLOR_SUM,
 };
 static_assert(kMaxLights == 8 && kMaxClipPlanes == 6, "kCapabilities lists each light and plane");
 
@@ -84,11 +90,23 @@ std::optional<EnableSlot> enableSlot(Context& ctx, GLenum cap) {
       return EnableSlot{&ctx.depth.test, kDirtyFragment};
     case GL_SCISSOR_TEST:
       return EnableSlot{&ctx.scissor.enabled, kDirtyFragment};
-    // Stored only: no stage reads these yet (see enables.hpp).
     case GL_STENCIL_TEST:
       return EnableSlot{&ctx.stencil.test, kDirtyFragment};
+    // Dithering is the identity for our buffers (DESIGN.md, fragment operations).
     case GL_DITHER:
       return EnableSlot{&ctx.colorBuffer.dither, kDirtyFragment};
+    case GL_ALPHA_TEST:
+      return EnableSlot{&ctx.fragmentOps.alpha.enabled, kDirtyFragment};
+    case GL_BLEND:
+      return EnableSlot{&ctx.fragmentOps.blend.enabled, kDirtyFragment};
+    case GL_FOG:
+      return EnableSlot{&ctx.fragmentOps.fog.enabled, kDirtyFragment | kDirtyPrimitive};
+    case GL_COLOR_LOGIC_OP:
+      return EnableSlot{&ctx.fragmentOps.logicOp.colorEnabled, kDirtyFragment};
+    case GL_INDEX_LOGIC_OP:  // stored only: contexts are RGBA
+      return EnableSlot{&ctx.fragmentOps.logicOp.indexEnabled, kDirtyFragment};
+    case GL_COLOR_SUM:
+      return EnableSlot{&ctx.fragmentOps.fog.colorSum, kDirtyFragment | kDirtyPrimitive};
     case GL_POINT_SMOOTH:
       return EnableSlot{&ctx.point.smooth, kDirtyPrimitive};
     case GL_LINE_SMOOTH:

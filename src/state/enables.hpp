@@ -4,10 +4,9 @@
 // glPush/PopAttrib(GL_ENABLE_BIT), so they can never disagree.
 //
 // Capabilities that are accepted but only stored for now (their stage is not
-// rasterized yet): GL_DITHER, GL_POINT_SMOOTH, GL_LINE_SMOOTH,
-// GL_POLYGON_SMOOTH, GL_STENCIL_TEST. Capabilities of later issues (blend,
-// alpha test, fog, texturing, evaluators, ...) are not in the table yet and are
-// GL_INVALID_ENUM.
+// rasterized yet): GL_POINT_SMOOTH, GL_LINE_SMOOTH, GL_POLYGON_SMOOTH;
+// GL_INDEX_LOGIC_OP is state only (RGBA contexts); GL_DITHER is the identity.
+// Capabilities of other areas not in the table yet are GL_INVALID_ENUM.
 #include <cstdint>
 #include <optional>
 #include <span>

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "state/gl_checks.hpp"
+#include "state/validate.hpp"
 
 namespace softgl::state {
 
@@ -81,7 +82,8 @@ void clear(Context& ctx, GLbitfield mask) {
   if (!fb) return;
   raster::ClearRequest req;
   // Buffers the drawable lacks are silently not cleared, as GL specifies.
-  req.color = (mask & GL_COLOR_BUFFER_BIT) && ctx.colorBuffer.drawBuffer != GL_NONE;
+  req.drawBuffers = drawBuffersOf(ctx);
+  req.color = (mask & GL_COLOR_BUFFER_BIT) && req.drawBuffers != raster::kDrawNone;
   req.depth = (mask & GL_DEPTH_BUFFER_BIT) && fb->depth.bits > 0;
   req.stencil = (mask & GL_STENCIL_BUFFER_BIT) && fb->stencil.bits > 0;
   req.accum = (mask & GL_ACCUM_BUFFER_BIT) && fb->accum.bits > 0;
@@ -104,9 +106,10 @@ namespace {
 enum class BufferCheck { Ok, BadEnum, Missing };
 
 // Which colour buffers exist: the front (left) one always, the back one in
-// double-buffered contexts; no stereo, no aux buffers.
+// double-buffered contexts; no stereo, no aux buffers (GL_AUX_BUFFERS is 0).
 BufferCheck checkColorBuffer(const Context& ctx, GLenum mode, bool forRead) {
-  const bool back = ctx.config.doubleBuffer;
+  const bool back =
+      ctx.config.doubleBuffer || (ctx.framebuffer && ctx.framebuffer->doubleBuffered());
   switch (mode) {
     case GL_FRONT:
     case GL_LEFT:
@@ -154,6 +157,13 @@ void readBuffer(Context& ctx, GLenum mode) {
   if (rejectInsideBeginEnd(ctx)) return;
   if (!acceptBuffer(ctx, mode, true)) return;
   ctx.colorBuffer.readBuffer = mode;
+  syncReadBuffer(ctx);
+}
+
+void syncReadBuffer(Context& ctx) {
+  if (!ctx.framebuffer) return;
+  const GLenum m = ctx.colorBuffer.readBuffer;
+  ctx.framebuffer->readBack = m == GL_BACK || m == GL_BACK_LEFT;
 }
 
 }  // namespace softgl::state

@@ -21,5 +21,8 @@ void clear(Context& ctx, GLbitfield mask);
 
 void drawBuffer(Context& ctx, GLenum mode);
 void readBuffer(Context& ctx, GLenum mode);
+// Tells the bound framebuffer which colour buffer glReadBuffer chose (after a
+// bind, glReadBuffer or glPopAttrib).
+void syncReadBuffer(Context& ctx);
 
 }  // namespace softgl::state

@@ -1,12 +1,14 @@
 #include <algorithm>
 
 #include "state/context.hpp"
+#include "state/fragment_state.hpp"
 
 namespace softgl::state {
 
 void bindFramebuffer(Context& ctx, raster::Framebuffer* fb) {
   ctx.framebuffer = fb;
   ctx.dirty |= kDirtyFramebuffer;
+  syncReadBuffer(ctx);
   if (!fb || ctx.viewportInitialized) return;
   ctx.viewportInitialized = true;
   ctx.viewport.x = ctx.viewport.y = 0;

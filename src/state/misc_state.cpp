@@ -23,8 +23,9 @@ void hint(Context& ctx, GLenum target, GLenum mode) {
     case GL_POLYGON_SMOOTH_HINT:
       h.polygonSmooth = mode;
       return;
-    case GL_FOG_HINT:
+    case GL_FOG_HINT:  // chooses per-vertex or per-fragment fog
       h.fog = mode;
+      ctx.dirty |= kDirtyFragment;
       return;
     case GL_TEXTURE_COMPRESSION_HINT:
       h.textureCompression = mode;

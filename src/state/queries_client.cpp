@@ -39,6 +39,20 @@ QueryResult queryClient(Context& ctx, GLenum pname) {
       return integer(a.color.type);
     case GL_COLOR_ARRAY_STRIDE:
       return integer(a.color.stride);
+    case GL_SECONDARY_COLOR_ARRAY:
+      return boolean(a.secondaryColor.enabled);
+    case GL_SECONDARY_COLOR_ARRAY_SIZE:
+      return integer(a.secondaryColor.size);
+    case GL_SECONDARY_COLOR_ARRAY_TYPE:
+      return integer(a.secondaryColor.type);
+    case GL_SECONDARY_COLOR_ARRAY_STRIDE:
+      return integer(a.secondaryColor.stride);
+    case GL_FOG_COORDINATE_ARRAY:
+      return boolean(a.fogCoord.enabled);
+    case GL_FOG_COORDINATE_ARRAY_TYPE:
+      return integer(a.fogCoord.type);
+    case GL_FOG_COORDINATE_ARRAY_STRIDE:
+      return integer(a.fogCoord.stride);
     case GL_INDEX_ARRAY:
       return boolean(a.index.enabled);
     case GL_INDEX_ARRAY_TYPE:

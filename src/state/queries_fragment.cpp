@@ -1,5 +1,7 @@
 // Per-fragment operations, framebuffer control and hints (GL 1.5 tables
 // 6.17, 6.18, 6.25).
+#include <algorithm>
+
 #include "state/queries_value.hpp"
 
 namespace softgl::state {
@@ -23,8 +25,11 @@ QueryResult queryFragment(Context& ctx, GLenum pname) {
 
     case GL_STENCIL_FUNC:
       return integer(s.func);
-    case GL_STENCIL_REF:
-      return integer(s.ref);
+    case GL_STENCIL_REF: {  // clamped to the buffer's range (GL 1.5 §4.1.5)
+      const int bits = ctx.framebuffer ? ctx.framebuffer->stencil.bits : ctx.config.stencilBits;
+      const int top = bits >= 31 ? 0x7FFFFFFF : (1 << bits) - 1;
+      return integer(std::clamp(s.ref, 0, top));
+    }
     case GL_STENCIL_VALUE_MASK:
       return integer(s.valueMask);
     case GL_STENCIL_FAIL:

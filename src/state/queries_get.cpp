@@ -14,8 +14,8 @@ namespace softgl::state {
 namespace {
 
 QueryResult findValue(Context& ctx, GLenum pname) {
-  for (auto group : {queryCurrent, queryLighting, queryRaster, queryFragment, queryClient,
-                     queryLimits, queryPixels}) {
+  for (auto group : {queryCurrent, queryLighting, queryRaster, queryFragment, queryFragmentOps,
+                     queryClient, queryLimits, queryPixels}) {
     if (QueryResult r = group(ctx, pname)) return r;
   }
   // Every enable is also a boolean state variable.

@@ -195,6 +195,8 @@ struct ArrayState {
   ArrayPointer index{false, 1, GL_FLOAT, 0, nullptr};
   ArrayPointer edgeFlag{false, 1, GL_UNSIGNED_BYTE, 0, nullptr};
   std::array<ArrayPointer, kMaxTextureUnits> texcoord{};
+  ArrayPointer secondaryColor{false, 3, GL_FLOAT, 0, nullptr};  // GL 1.4
+  ArrayPointer fogCoord{false, 1, GL_FLOAT, 0, nullptr};        // GL 1.4
   GLenum clientActiveTexture = GL_TEXTURE0;
 };
 

@@ -66,9 +66,12 @@ glm::mat3 normalMatrixOf(const glm::dmat4& modelview) {
 
 namespace {
 
-// The secondary colour is non-zero only from lighting with separate specular.
+// GL 1.5 §3.9: with lighting the colour sum always applies, but the secondary
+// colour is zero unless GL_SEPARATE_SPECULAR_COLOR; without lighting
+// GL_COLOR_SUM adds the current/array secondary colour.
 bool colorSumOn(const Context& ctx) {
-  return ctx.lighting.enabled && ctx.lighting.colorControl == GL_SEPARATE_SPECULAR_COLOR;
+  if (ctx.lighting.enabled) return ctx.lighting.colorControl == GL_SEPARATE_SPECULAR_COLOR;
+  return ctx.fragmentOps.fog.colorSum;
 }
 
 void buildTransform(Context& ctx, pipeline::VertexPlan& vp) {
@@ -137,7 +140,21 @@ void buildPrimitive(Context& ctx, pipeline::VertexPlan& vp, raster::PrimitivePla
   vp.offsetUnits = poly.offsetUnits;
 
   pp.perspective = ctx.hints.perspectiveCorrection != GL_FASTEST;
-  pp.pointSize = std::clamp(ctx.point.size, kMinPointSize, kMaxPointSize);
+  // GL 1.4 §3.3: the derived size is clamped to [POINT_SIZE_MIN, POINT_SIZE_MAX],
+  // then to what the rasterizer supports.
+  const PointParameterState& ptp = ctx.fragmentOps.pointParams;
+  const float lo = std::clamp(ptp.sizeMin, kMinPointSize, kMaxPointSize);
+  const float hi = std::clamp(ptp.sizeMax, lo, kMaxPointSize);
+  pp.pointSize = std::clamp(ctx.point.size, lo, hi);
+  vp.pointAttenuation = ptp.distanceAttenuation != glm::vec3(1, 0, 0);
+  vp.pointDistanceAttenuation = ptp.distanceAttenuation;
+  vp.pointSize = ctx.point.size;
+  vp.pointSizeMin = lo;
+  vp.pointSizeMax = hi;
+  pp.pointSizePerVertex = vp.pointAttenuation;
+  pp.pointSmooth = ctx.point.smooth;
+  pp.lineSmooth = ctx.line.smooth;
+  pp.polygonSmooth = false;  // GL_POLYGON_SMOOTH is stored only: no coverage for polygons yet
   pp.lineWidth = std::clamp(ctx.line.width, kMinLineWidth, kMaxLineWidth);
   pp.lineStipple = ctx.line.stippleEnabled;
   pp.lineStippleFactor = ctx.line.stippleFactor;
@@ -148,9 +165,11 @@ void buildPrimitive(Context& ctx, pipeline::VertexPlan& vp, raster::PrimitivePla
     pp.polygonStipplePattern[row] =
         uint32_t{b[0]} << 24 | uint32_t{b[1]} << 16 | uint32_t{b[2]} << 8 | uint32_t{b[3]};
   }
-  // Primary colour, plus the secondary colour when the colour sum reads it;
-  // texture and fog slots come with their issues.
-  pp.varyingCount = colorSumOn(ctx) ? raster::kSecondaryB + 1 : raster::kColorA + 1;
+  // Primary colour, plus the secondary colour when the colour sum reads it and
+  // the fog coordinate (slot kFog, after the secondary) for fog.
+  pp.varyingCount = ctx.fragmentOps.fog.enabled ? raster::kFog + 1
+                    : colorSumOn(ctx)           ? raster::kSecondaryB + 1
+                                                : raster::kColorA + 1;
 }
 
 void buildViewport(Context& ctx, pipeline::VertexPlan& vp) {

@@ -22,5 +22,7 @@ void buildTextureEnvPlans(Context& ctx, pipeline::VertexPlan& vp, raster::Fragme
 // Fog, alpha, stencil, blend, logic op, dither (validate_fragment_ops.cpp, issue 5);
 // runs with the fragment plan.
 void buildFragmentOps(Context& ctx, pipeline::VertexPlan& vp, raster::FragmentPlan& fp);
+// The colour buffers glDrawBuffer selects on the bound drawable (raster::DrawBuffers).
+uint8_t drawBuffersOf(const Context& ctx);
 
 }  // namespace softgl::state

@@ -60,6 +60,19 @@ void texCoordPointer(Context& ctx, GLint size, GLenum type, GLsizei stride, cons
              oneOf(type, {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE}), size, type, stride, pointer);
 }
 
+void secondaryColorPointer(Context& ctx, GLint size, GLenum type, GLsizei stride,
+                           const void* pointer) {
+  setPointer(ctx, ctx.arrays.secondaryColor, size == 3,
+             oneOf(type, {GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT, GL_INT,
+                          GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE}),
+             size, type, stride, pointer);
+}
+
+void fogCoordPointer(Context& ctx, GLenum type, GLsizei stride, const void* pointer) {
+  setPointer(ctx, ctx.arrays.fogCoord, true, oneOf(type, {GL_FLOAT, GL_DOUBLE}), 1, type, stride,
+             pointer);
+}
+
 void edgeFlagPointer(Context& ctx, GLsizei stride, const void* pointer) {
   setPointer(ctx, ctx.arrays.edgeFlag, true, true, 1, GL_UNSIGNED_BYTE, stride, pointer);
 }
@@ -84,6 +97,10 @@ ArrayPointer* clientArray(Context& ctx, GLenum array) {
       return &ctx.arrays.edgeFlag;
     case GL_TEXTURE_COORD_ARRAY:
       return &activeTexCoords(ctx);
+    case GL_SECONDARY_COLOR_ARRAY:
+      return &ctx.arrays.secondaryColor;
+    case GL_FOG_COORDINATE_ARRAY:
+      return &ctx.arrays.fogCoord;
     default:
       return nullptr;
   }
@@ -199,6 +216,12 @@ void getPointerv(Context& ctx, GLenum pname, void** params) {
       break;
     case GL_TEXTURE_COORD_ARRAY_POINTER:
       a = &activeTexCoords(ctx);
+      break;
+    case GL_SECONDARY_COLOR_ARRAY_POINTER:
+      a = &ctx.arrays.secondaryColor;
+      break;
+    case GL_FOG_COORDINATE_ARRAY_POINTER:
+      a = &ctx.arrays.fogCoord;
       break;
     // GL_FEEDBACK_BUFFER_POINTER / GL_SELECTION_BUFFER_POINTER arrive with
     // feedback and selection; until then they are unknown names.

@@ -15,6 +15,9 @@ namespace softgl::state {
 void vertexPointer(Context& ctx, GLint size, GLenum type, GLsizei stride, const void* pointer);
 void normalPointer(Context& ctx, GLenum type, GLsizei stride, const void* pointer);
 void colorPointer(Context& ctx, GLint size, GLenum type, GLsizei stride, const void* pointer);
+void secondaryColorPointer(Context& ctx, GLint size, GLenum type, GLsizei stride,
+                           const void* pointer);
+void fogCoordPointer(Context& ctx, GLenum type, GLsizei stride, const void* pointer);
 void texCoordPointer(Context& ctx, GLint size, GLenum type, GLsizei stride, const void* pointer);
 void edgeFlagPointer(Context& ctx, GLsizei stride, const void* pointer);
 void indexPointer(Context& ctx, GLenum type, GLsizei stride, const void* pointer);

@@ -20,6 +20,8 @@ enum Attr : int {
   kEdge,
   kTex0,
   kColor = kTex0 + kMaxTextureUnits,
+  kSecondaryColor,
+  kFogCoord,
   kIndex,
   kNormal,
   kVertex,
@@ -35,6 +37,10 @@ const ArrayPointer& arrayOf(const ArrayState& s, int a) {
       return s.edgeFlag;
     case kColor:
       return s.color;
+    case kSecondaryColor:
+      return s.secondaryColor;
+    case kFogCoord:
+      return s.fogCoord;
     case kIndex:
       return s.index;
     case kNormal:
@@ -49,7 +55,7 @@ const ArrayPointer& arrayOf(const ArrayState& s, int a) {
 // Colours and normals of integer types are normalized (table 2.6); the
 // other attributes convert integers as they are.
 bool normalizes(int a) {
-  return a == kColor || a == kNormal;
+  return a == kColor || a == kSecondaryColor || a == kNormal;
 }
 
 template <typename T>
@@ -148,6 +154,11 @@ void emitElement(Context& ctx, const Source& src, GLint i) {
     const glm::vec4 c = src.get(kColor, i);
     color(ctx, c.x, c.y, c.z, c.w);
   }
+  if (m & bit(kSecondaryColor)) {
+    const glm::vec4 c = src.get(kSecondaryColor, i);
+    secondaryColor(ctx, c.x, c.y, c.z);
+  }
+  if (m & bit(kFogCoord)) fogCoord(ctx, src.get(kFogCoord, i).x);
   // Colour index mode is not offered; the index is kept as current state.
   if (m & bit(kIndex)) ctx.current.index = src.get(kIndex, i).x;
   if (m & bit(kNormal)) {

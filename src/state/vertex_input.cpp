@@ -37,6 +37,8 @@ void vertex(Context& ctx, float x, float y, float z, float w) {
   b.position.emplace_back(x, y, z, w);
   b.color.push_back(cur.color);
   b.normal.push_back(cur.normal);
+  b.secondaryColor.emplace_back(cur.secondaryColor);
+  b.fogCoord.push_back(cur.fogCoord);
   for (unsigned m = b.texcoordUnits; m != 0; m &= m - 1) {
     const auto u = static_cast<size_t>(std::countr_zero(m));
     b.texcoord[u].push_back(cur.texcoord[u]);
@@ -49,6 +51,14 @@ void vertex(Context& ctx, float x, float y, float z, float w) {
 void color(Context& ctx, float r, float g, float b, float a) {
   ctx.current.color = {r, g, b, a};
   if (ctx.lighting.colorMaterialEnabled) applyColorMaterial(ctx);
+}
+
+void secondaryColor(Context& ctx, float r, float g, float b) {
+  ctx.current.secondaryColor = {r, g, b, 1.0f};  // alpha stays 1 (GL 1.5 §2.7)
+}
+
+void fogCoord(Context& ctx, float c) {
+  ctx.current.fogCoord = c;
 }
 
 void normal(Context& ctx, float x, float y, float z) {

@@ -11,6 +11,8 @@ void end(Context& ctx);
 void vertex(Context& ctx, float x, float y, float z, float w);  // glVertex*
 void color(Context& ctx, float r, float g, float b, float a);   // glColor* (already normalized)
 void normal(Context& ctx, float x, float y, float z);           // glNormal*
+void secondaryColor(Context& ctx, float r, float g, float b);   // glSecondaryColor3* (normalized)
+void fogCoord(Context& ctx, float c);                           // glFogCoord*
 void texCoord(Context& ctx, int unit, float s, float t, float r,
               float q);  // glTexCoord*/glMultiTexCoord*
 void multiTexCoord(Context& ctx, GLenum target, float s, float t, float r, float q);

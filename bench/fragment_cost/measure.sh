@@ -1,0 +1,23 @@
+#!/bin/sh
+# Callgrind instructions per pixel of the fragment stages (see fragment_cost.c).
+#   bench/fragment_cost/measure.sh BUILD_DIR
+# Builds fragment_cost against BUILD_DIR/lib's libOSMesa.so.8 and prints, per mode,
+# (Ir(10 layers) - Ir(0 layers)) / (10 * 256 * 256).
+set -eu
+build=$(cd "$1" && pwd)
+here=$(cd "$(dirname "$0")" && pwd)
+src=$(cd "$here/../.." && pwd)
+out=$(mktemp -d)
+cc -O2 -I"$src/include" -o "$out/fragment_cost" "$here/fragment_cost.c" -L"$build/lib" -l:libOSMesa.so.8
+ir() {
+  LD_LIBRARY_PATH="$build/lib" valgrind --tool=callgrind --callgrind-out-file="$out/cg.$1.$2" \
+    "$out/fragment_cost" "$1" "$2" >/dev/null 2>"$out/log.$1.$2"
+  sed -n 's/^summary: //p' "$out/cg.$1.$2"
+}
+for mode in plain disabled blendfog; do
+  base=$(ir "$mode" 0)
+  full=$(ir "$mode" 10)
+  awk -v m="$mode" -v b="$base" -v f="$full" \
+    'BEGIN { printf "%s: %.1f instructions/pixel (%d at 0 layers, %d at 10)\n", m, (f - b) / (10 * 256 * 256), b, f }'
+done
+rm -rf "$out"

@@ -49,7 +49,8 @@ class Rasterizer {
   // Chosen in begin(): the stage chains for polygons and for lines/points
   // (no polygon stipple), what they read, and where fragments may land.
   FragmentContext fctx_;
-  FragmentChain polygonChain_, lineChain_, pointChain_;
+  // otherChain_: pixel rectangles (no stipple, no coverage).
+  FragmentChain polygonChain_, lineChain_, pointChain_, otherChain_;
   RectI clip_;             // framebuffer ∩ scissor box; primitives emit only inside it
   bool needZ_ = false;     // a depth stage reads Span::z
   int varyings_ = 4;       // varying slots filled per fragment (at least the colour)

@@ -2,7 +2,7 @@
 # Callgrind instructions per pixel of the fragment stages (see fragment_cost.c).
 #   bench/fragment_cost/measure.sh BUILD_DIR
 # Builds fragment_cost against BUILD_DIR/lib's libOSMesa.so.8 and prints, per mode,
-# (Ir(10 layers) - Ir(0 layers)) / (10 * 256 * 256).
+# (Ir(4 layers) - Ir(0 layers)) / (4 * 256 * 256).
 set -eu
 build=$(cd "$1" && pwd)
 here=$(cd "$(dirname "$0")" && pwd)
@@ -16,8 +16,8 @@ ir() {
 }
 for mode in plain disabled blendfog; do
   base=$(ir "$mode" 0)
-  full=$(ir "$mode" 10)
+  full=$(ir "$mode" 4)
   awk -v m="$mode" -v b="$base" -v f="$full" \
-    'BEGIN { printf "%s: %.1f instructions/pixel (%d at 0 layers, %d at 10)\n", m, (f - b) / (10 * 256 * 256), b, f }'
+    'BEGIN { printf "%s: %.1f instructions/pixel (%d at 0 layers, %d at 4)\n", m, (f - b) / (4 * 256 * 256), b, f }'
 done
 rm -rf "$out"

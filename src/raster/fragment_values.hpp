@@ -25,17 +25,18 @@ struct SegmentInterpolator {
   void at(double t, FragmentValues& out) const {
     const double za = a->z, zb = b->z;
     out.z = za + t * (zb - za) + depthOffset;
-    if (flat) {
-      std::copy_n(a->v.begin(), nv, out.v);
-    } else if (perspective) {
+    // Flat shading holds the colours; fog and texture coordinates interpolate.
+    const int nFlat = flat ? std::min(nv, static_cast<int>(kFog)) : 0;
+    std::copy_n(a->v.begin(), nFlat, out.v);
+    if (perspective) {
       const double qa = a->invW, qb = b->invW;
       const double q = qa + t * (qb - qa);
-      for (int k = 0; k < nv; ++k) {
+      for (int k = nFlat; k < nv; ++k) {
         const double pa = double{a->v[k]} * qa, pb = double{b->v[k]} * qb;
         out.v[k] = static_cast<float>((pa + t * (pb - pa)) / q);
       }
     } else {
-      for (int k = 0; k < nv; ++k) {
+      for (int k = nFlat; k < nv; ++k) {
         const double fa = a->v[k], fb = b->v[k];
         out.v[k] = static_cast<float>(fa + t * (fb - fa));
       }

@@ -56,6 +56,15 @@ void Rasterizer::line(const Vertex& a, const Vertex& b, float depthOffset) {
 
   const SegmentInterpolator interp{&a,         &b, varyings_, prim_.flatShade, prim_.perspective,
                                    depthOffset};
+  if (texLive_) {
+    // GL 1.5 §3.8.8 for lines: rho = |(du, dv, dw)| / l along the segment.
+    TexDerivatives& d = span_.texDeriv;
+    d = TexDerivatives{};
+    const double len = std::sqrt(dx * dx + dy * dy);
+    for (int k = kTexCoord0; k < varyings_; ++k)
+      d.dx[static_cast<std::size_t>(k - kTexCoord0)] =
+          static_cast<float>((double{b.v[k]} - double{a.v[k]}) / len);
+  }
   const int period = 16 * std::clamp(prim_.lineStippleFactor, 1, 256);
   const bool stipple = prim_.lineStipple;
   const int factor = period / 16;

@@ -27,6 +27,7 @@ void Rasterizer::point(const Vertex& p, float depthOffset) {
   f.z = double{p.z} + double{depthOffset};
   std::copy_n(p.v.begin(), varyings_, f.v);
   Span& s = span_;
+  if (texLive_) s.texDeriv = TexDerivatives{};  // a point has no derivatives: rho = 0
   for (int y = static_cast<int>(yl); y <= static_cast<int>(yr); ++y) {
     for (int x = static_cast<int>(xl); x <= static_cast<int>(xr); x += Span::kMax) {
       s.x = x;

@@ -30,6 +30,7 @@ void Rasterizer::begin(const PrimitivePlan& prim, const FragmentPlan& frag, Fram
   needZ_ = chainNeedsDepth(frag, fb);
   depthMax_ = fb.depth.maxValue();
   varyings_ = std::clamp(prim.varyingCount, 4, static_cast<int>(kVaryingCount));
+  texLive_ = frag.texture.liveUnits != 0;
 }
 
 void Rasterizer::resetLineStipple() {

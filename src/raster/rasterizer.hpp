@@ -15,6 +15,12 @@ namespace softgl::raster {
 struct PixelRectDraw;   // raster/pixel_rect.hpp
 class PixelRectSource;  // raster/pixel_rect.hpp
 
+// f(x, y) = f0 + dx * (x - x0) + dy * (y - y0), in double for the setup.
+struct TrianglePlane {
+  double f0 = 0, dx = 0, dy = 0;
+  double at(double ox, double oy) const { return f0 + dx * ox + dy * oy; }
+};
+
 class Rasterizer {
  public:
   // Must be called before drawing whenever the plan or the framebuffer changed.
@@ -53,9 +59,11 @@ class Rasterizer {
   RectI clip_;             // framebuffer ∩ scissor box; primitives emit only inside it
   bool needZ_ = false;     // a depth stage reads Span::z
   int varyings_ = 4;       // varying slots filled per fragment (at least the colour)
+  bool texLive_ = false;   // a texture unit samples: fill Span::texDeriv per primitive
   uint32_t depthMax_ = 0;  // largest depth buffer value
   Span span_;              // reused for every span: nothing is allocated per draw
   void runSpan(const FragmentChain& chain);
+  void setTriangleDerivatives(const TrianglePlane* vp, const TrianglePlane& qp, bool persp, int nv);
 };
 
 // Whole-buffer operations.

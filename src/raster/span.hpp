@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "raster/framebuffer.hpp"
+#include "raster/texture_derivatives.hpp"
 #include "raster/texture_plan.hpp"
 #include "raster/vertex.hpp"
 
@@ -26,6 +27,8 @@ struct Span {
   // The colour before the first environment stage, kept only when a later
   // unit's combine reads GL_PRIMARY_COLOR.
   alignas(32) float primary[4][kMax];
+  // Texture coordinate derivatives of the primitive (only while a unit is live).
+  TexDerivatives texDeriv;
 };
 
 // What the span stages read; copied from the plan in Rasterizer::begin().

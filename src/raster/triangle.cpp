@@ -1,5 +1,6 @@
 // Filled triangles: fixed-point coverage (triangle_setup), attribute planes,
 // spans of at most Span::kMax fragments through the polygon stage chain.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -11,11 +12,7 @@
 namespace softgl::raster {
 namespace {
 
-// f(x, y) = f0 + dx * (x - x0) + dy * (y - y0), in double for the setup.
-struct Plane {
-  double f0 = 0, dx = 0, dy = 0;
-  double at(double ox, double oy) const { return f0 + dx * ox + dy * oy; }
-};
+using Plane = TrianglePlane;
 
 struct PlaneSolver {
   double e1x, e1y, e2x, e2y, invDet;
@@ -38,6 +35,18 @@ constexpr double kGuardClipLimit = kGuardBand / 2;
 
 }  // namespace
 
+void Rasterizer::setTriangleDerivatives(const TrianglePlane* vp, const TrianglePlane& qp,
+                                        bool persp, int nv) {
+  TexDerivatives& d = span_.texDeriv;
+  d.perspective = persp;
+  d.qdx = persp ? static_cast<float>(qp.dx) : 0.0f;
+  d.qdy = persp ? static_cast<float>(qp.dy) : 0.0f;
+  for (int k = kTexCoord0; k < nv; ++k) {
+    d.dx[static_cast<std::size_t>(k - kTexCoord0)] = static_cast<float>(vp[k].dx);
+    d.dy[static_cast<std::size_t>(k - kTexCoord0)] = static_cast<float>(vp[k].dy);
+  }
+}
+
 void Rasterizer::triangle(const Vertex& a, const Vertex& b, const Vertex& c, float depthOffset) {
   if (fb_ == nullptr || clip_.w <= 0 || clip_.h <= 0) return;
   if (!finiteVertex(a) || !finiteVertex(b) || !finiteVertex(c) || !std::isfinite(depthOffset))
@@ -46,7 +55,7 @@ void Rasterizer::triangle(const Vertex& a, const Vertex& b, const Vertex& c, flo
     Vertex poly[kGuardClipMaxVertices];
     const int n = clipToGuardBand(a, b, c, kGuardClipLimit, prim_.perspective, varyings_, poly);
     Vertex first = poly[0];
-    if (prim_.flatShade) first.v = a.v;  // flat pieces all take a's values
+    if (prim_.flatShade) std::copy_n(a.v.begin(), kFog, first.v.begin());  // a's colours
     for (int i = 1; i + 1 < n; ++i) triangle(first, poly[i], poly[i + 1], depthOffset);
     return;
   }
@@ -69,20 +78,22 @@ void Rasterizer::triangle(const Vertex& a, const Vertex& b, const Vertex& c, flo
   // z is linear in window space (GL 1.5 §3.5.1), the offset added per fragment.
   const Plane zp = ps.solve(v0.z, v1.z, v2.z);
   const int nv = varyings_;
-  const bool flat = prim_.flatShade;
-  const bool persp = prim_.perspective && !flat;
+  // Flat shading holds the colours (GL 1.5 §2.14.7); fog and texture
+  // coordinates are still interpolated.
+  const int nFlat = prim_.flatShade ? std::min(nv, static_cast<int>(kFog)) : 0;
+  const bool persp = prim_.perspective;
   Plane vp[kVaryingCount];
   Plane qp;
-  if (!flat) {
-    if (persp) {
-      qp = ps.solve(v0.invW, v1.invW, v2.invW);
-      for (int k = 0; k < nv; ++k)
-        vp[k] = ps.solve(double{v0.v[k]} * double{v0.invW}, double{v1.v[k]} * double{v1.invW},
-                         double{v2.v[k]} * double{v2.invW});
-    } else {
-      for (int k = 0; k < nv; ++k) vp[k] = ps.solve(v0.v[k], v1.v[k], v2.v[k]);
-    }
+  if (persp) {
+    qp = ps.solve(v0.invW, v1.invW, v2.invW);
+    for (int k = nFlat; k < nv; ++k)
+      vp[k] = ps.solve(double{v0.v[k]} * double{v0.invW}, double{v1.v[k]} * double{v1.invW},
+                       double{v2.v[k]} * double{v2.invW});
+  } else {
+    for (int k = nFlat; k < nv; ++k) vp[k] = ps.solve(v0.v[k], v1.v[k], v2.v[k]);
   }
+  const bool interpolateAny = nFlat < nv;
+  if (texLive_) setTriangleDerivatives(vp, qp, persp, nv);
 
   Span& s = span_;
   const FragmentChain& chain = polygonChain_;
@@ -101,18 +112,17 @@ void Rasterizer::triangle(const Vertex& a, const Vertex& b, const Vertex& c, flo
         const double zs = zp.at(ox, oy) + double{depthOffset};
         for (int i = 0; i < n; ++i) s.z[i] = quantizeDepth(zs + i * zp.dx, depthMax_);
       }
-      if (flat) {
-        for (int k = 0; k < nv; ++k) std::fill_n(s.var[k], n, a.v[k]);
-      } else if (persp) {
+      for (int k = 0; k < nFlat; ++k) std::fill_n(s.var[k], n, a.v[k]);
+      if (interpolateAny && persp) {
         const auto qs = static_cast<float>(qp.at(ox, oy)), dq = static_cast<float>(qp.dx);
         for (int i = 0; i < n; ++i) s.w[i] = 1.0f / (qs + static_cast<float>(i) * dq);
-        for (int k = 0; k < nv; ++k) {
+        for (int k = nFlat; k < nv; ++k) {
           const auto fs = static_cast<float>(vp[k].at(ox, oy)), df = static_cast<float>(vp[k].dx);
           float* out = s.var[k];
           for (int i = 0; i < n; ++i) out[i] = (fs + static_cast<float>(i) * df) * s.w[i];
         }
-      } else {
-        for (int k = 0; k < nv; ++k) {
+      } else if (interpolateAny) {
+        for (int k = nFlat; k < nv; ++k) {
           const auto fs = static_cast<float>(vp[k].at(ox, oy)), df = static_cast<float>(vp[k].dx);
           float* out = s.var[k];
           for (int i = 0; i < n; ++i) out[i] = fs + static_cast<float>(i) * df;

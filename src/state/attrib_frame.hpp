@@ -5,6 +5,7 @@
 
 #include "state/state_groups.hpp"
 #include "state/texture_env_state.hpp"
+#include "state/texture_objects.hpp"
 
 namespace softgl::state {
 
@@ -41,6 +42,12 @@ struct AttribFrame {
   // texgen enables of every unit.
   TextureEnvState textureEnv;
   std::array<std::array<bool, 4>, kMaxTextureUnits> texGenEnabled{};
+  // GL_TEXTURE_BIT: each unit's bound objects and those objects' parameters.
+  std::array<std::array<std::shared_ptr<TextureObject>, kTexTargetCount>, kMaxTextureUnits>
+      textureBound{};
+  std::array<std::array<TexParams, kTexTargetCount>, kMaxTextureUnits> textureParams{};
+  // GL_ENABLE_BIT and GL_TEXTURE_BIT: each unit's target enables.
+  std::array<std::array<bool, kTexTargetCount>, kMaxTextureUnits> textureEnabled{};
 };
 
 }  // namespace softgl::state

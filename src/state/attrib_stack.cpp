@@ -10,6 +10,39 @@ namespace softgl::state {
 // When that state arrives it must be added to AttribFrame and to both
 // functions below.
 
+namespace {
+
+void saveTextureEnables(const Context& ctx, AttribFrame& f) {
+  for (size_t u = 0; u < f.textureEnabled.size(); ++u)
+    f.textureEnabled[u] = ctx.texture.objects.units[u].enabled;
+}
+
+void saveTextureBindings(const Context& ctx, AttribFrame& f) {
+  for (size_t u = 0; u < f.textureBound.size(); ++u) {
+    f.textureBound[u] = ctx.texture.objects.units[u].bound;
+    for (size_t t = 0; t < f.textureBound[u].size(); ++t)
+      f.textureParams[u][t] = f.textureBound[u][t]->params;
+  }
+}
+
+// Rebinds the saved objects and restores their parameters; an object deleted
+// since the push is replaced by the default of its target.
+void restoreTextureBindings(Context& ctx, const AttribFrame& f) {
+  TextureObjectState& s = ctx.texture.objects;
+  for (size_t u = 0; u < f.textureBound.size(); ++u) {
+    for (size_t t = 0; t < f.textureBound[u].size(); ++t) {
+      std::shared_ptr<TextureObject> obj = f.textureBound[u][t];
+      const auto it = s.named.find(obj->name);
+      const bool alive = obj->name == 0 || (it != s.named.end() && it->second == obj);
+      if (!alive) obj = s.defaults[t];
+      obj->params = f.textureParams[u][t];
+      s.units[u].bound[t] = std::move(obj);
+    }
+  }
+}
+
+}  // namespace
+
 void pushAttrib(Context& ctx, GLbitfield mask) {
   if (rejectInsideBeginEnd(ctx)) return;
   if (static_cast<int>(ctx.attribStack.size()) >= kMaxAttribStackDepth)
@@ -34,6 +67,7 @@ void pushAttrib(Context& ctx, GLbitfield mask) {
     for (GLenum cap : enableCapabilities()) f.enables.push_back(*enableSlot(ctx, cap)->flag);
     for (size_t u = 0; u < f.texGenEnabled.size(); ++u)
       f.texGenEnabled[u] = ctx.texture.env.gen[u].enabled;
+    saveTextureEnables(ctx, f);
   }
   if (mask & GL_COLOR_BUFFER_BIT) f.colorBuffer = ctx.colorBuffer;
   if (mask & GL_PIXEL_MODE_BIT) f.readBuffer = ctx.colorBuffer.readBuffer;
@@ -43,6 +77,8 @@ void pushAttrib(Context& ctx, GLbitfield mask) {
   if (mask & GL_TEXTURE_BIT) {
     f.activeTexture = ctx.transform.activeTexture;
     f.textureEnv = ctx.texture.env;
+    saveTextureEnables(ctx, f);
+    saveTextureBindings(ctx, f);
   }
 }
 
@@ -79,6 +115,10 @@ void popAttrib(Context& ctx) {
     for (size_t u = 0; u < f.texGenEnabled.size(); ++u)
       ctx.texture.env.gen[u].enabled = f.texGenEnabled[u];
   }
+  if (mask & (GL_ENABLE_BIT | GL_TEXTURE_BIT)) {
+    for (size_t u = 0; u < f.textureEnabled.size(); ++u)
+      ctx.texture.objects.units[u].enabled = f.textureEnabled[u];
+  }
   if (mask & GL_COLOR_BUFFER_BIT) {
     const GLenum readBuffer = ctx.colorBuffer.readBuffer;
     ctx.colorBuffer = f.colorBuffer;
@@ -91,6 +131,7 @@ void popAttrib(Context& ctx) {
   if (mask & GL_TEXTURE_BIT) {
     ctx.transform.activeTexture = f.activeTexture;
     ctx.texture.env = f.textureEnv;
+    restoreTextureBindings(ctx, f);
   }
   ctx.attribStack.pop_back();
   ctx.dirty |= kDirtyAll & ~static_cast<uint32_t>(kDirtyFramebuffer);

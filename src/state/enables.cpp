@@ -2,6 +2,7 @@
 
 #include "state/gl_checks.hpp"
 #include "state/lighting.hpp"
+#include "state/texture.hpp"
 
 namespace softgl::state {
 
@@ -58,6 +59,13 @@ std::optional<EnableSlot> enableSlot(Context& ctx, GLenum cap) {
   if (cap >= GL_TEXTURE_GEN_S && cap <= GL_TEXTURE_GEN_Q) {
     TexGenUnit& g = ctx.texture.env.gen[static_cast<size_t>(ctx.transform.activeTexture)];
     return EnableSlot{&g.enabled[cap - GL_TEXTURE_GEN_S], kDirtyTexture};
+  }
+  // The texture targets of the active unit. Not in kCapabilities:
+  // glPushAttrib saves every unit's (attrib_stack.cpp).
+  if (const int t = targetIndexOf(cap); t >= 0) {
+    TextureUnitBinding& u =
+        ctx.texture.objects.units[static_cast<size_t>(ctx.transform.activeTexture)];
+    return EnableSlot{&u.enabled[static_cast<size_t>(t)], kDirtyTexture};
   }
   switch (cap) {
     case GL_LIGHTING:

@@ -148,9 +148,10 @@ void buildPrimitive(Context& ctx, pipeline::VertexPlan& vp, raster::PrimitivePla
     pp.polygonStipplePattern[row] =
         uint32_t{b[0]} << 24 | uint32_t{b[1]} << 16 | uint32_t{b[2]} << 8 | uint32_t{b[3]};
   }
-  // Primary colour, plus the secondary colour when the colour sum reads it;
-  // texture and fog slots come with their issues.
+  // Primary colour, plus the secondary colour when the colour sum reads it,
+  // plus the live texture units' coordinates; fog comes with its issue.
   pp.varyingCount = colorSumOn(ctx) ? raster::kSecondaryB + 1 : raster::kColorA + 1;
+  pp.varyingCount = std::max(pp.varyingCount, textureVaryings(ctx.fragmentPlan.texture.liveUnits));
 }
 
 void buildViewport(Context& ctx, pipeline::VertexPlan& vp) {
@@ -184,12 +185,17 @@ void validate(Context& ctx) {
   if ((d & kDirtyLighting) && colorSumOn(ctx) != ctx.fragmentPlan.colorSum)
     d |= kDirtyPrimitive | kDirtyFragment;
   pipeline::VertexPlan& vp = ctx.vertexPlan;
+  // Texture plans first: the live units decide the interpolated varyings.
+  if (d & (kDirtyTexture | kDirtyTransform)) {
+    const uint8_t live = ctx.fragmentPlan.texture.liveUnits;
+    buildTexturePlans(ctx, vp, ctx.fragmentPlan);
+    if (ctx.fragmentPlan.texture.liveUnits != live) d |= kDirtyPrimitive;
+  }
   if (d & kDirtyTransform) buildTransform(ctx, vp);
   if (d & kDirtyLighting) buildLighting(ctx, vp);
   if (d & kDirtyPrimitive) buildPrimitive(ctx, vp, ctx.primitivePlan);
   if (d & kDirtyViewport) buildViewport(ctx, vp);
   if (d & (kDirtyFragment | kDirtyFramebuffer)) buildFragment(ctx, ctx.fragmentPlan);
-  if (d & (kDirtyTexture | kDirtyTransform)) buildTexturePlans(ctx, vp, ctx.fragmentPlan);
   if (d & (kDirtyFragment | kDirtyFramebuffer)) buildFragmentOps(ctx, vp, ctx.fragmentPlan);
   if (d & kDirtyFramebuffer) vp.depthBits = ctx.framebuffer ? ctx.framebuffer->depth.bits : 0;
   ctx.dirty = 0;

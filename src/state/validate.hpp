@@ -19,6 +19,8 @@ void buildTexturePlans(Context& ctx, pipeline::VertexPlan& vp, raster::FragmentP
 // matrices (validate_texture_env.cpp); buildTexturePlans calls it after it has
 // set liveUnits and the base formats.
 void buildTextureEnvPlans(Context& ctx, pipeline::VertexPlan& vp, raster::FragmentPlan& fp);
+// Leading varying slots the live units' texture coordinates need (0 if none).
+int textureVaryings(uint8_t liveUnits);
 // Fog, alpha, stencil, blend, logic op, dither (validate_fragment_ops.cpp, issue 5);
 // runs with the fragment plan.
 void buildFragmentOps(Context& ctx, pipeline::VertexPlan& vp, raster::FragmentPlan& fp);

@@ -47,6 +47,11 @@ TextureObject& imageObject(Context& ctx, const ImageTarget& t) {
   return boundTexture(ctx, t.target);
 }
 
+bool validTextureSize(int size, int border) {
+  const int inner = size - 2 * border;
+  return size >= 0 && (inner == 0 || (inner > 0 && (inner & (inner - 1)) == 0));
+}
+
 int maxLevelsOf(int target) {
   return target == kTex3D ? kMax3DTextureLevels : kMaxTextureLevels;
 }

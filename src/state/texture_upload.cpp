@@ -1,0 +1,102 @@
+#include "state/texture_upload.hpp"
+
+#include <algorithm>
+#include <new>
+#include <vector>
+
+#include "raster/pixel_transfer.hpp"
+#include "raster/pixel_unpack.hpp"
+
+namespace softgl::state {
+
+namespace {
+
+std::size_t texelCount(const TexImage& im) {
+  return static_cast<std::size_t>(im.width) * static_cast<std::size_t>(im.height) *
+         static_cast<std::size_t>(im.depth);
+}
+
+std::size_t offsetOf(const TexImage& im, int x, int y, int z) {
+  return (static_cast<std::size_t>(z) * static_cast<std::size_t>(im.height) +
+          static_cast<std::size_t>(y)) *
+             static_cast<std::size_t>(im.width) +
+         static_cast<std::size_t>(x);
+}
+
+// Rows are unpacked in bands so that the float scratch stays small.
+constexpr int kBandTexels = 16384;
+
+}  // namespace
+
+bool allocateTexels(TexImage& im, const InternalFormat& fmt) {
+  try {
+    const std::size_t n = texelCount(im);
+    if (fmt.base == raster::TexBaseFormat::Depth) {
+      im.texels.depth.assign(n, 0.0f);
+      im.texels.rgba.clear();
+    } else {
+      im.texels.rgba.assign(4 * n, 0);
+      im.texels.depth.clear();
+    }
+    return true;
+  } catch (const std::bad_alloc&) {
+    im.texels = {};
+    return false;
+  }
+}
+
+void storeRow(TexImage& im, const InternalFormat& fmt, int x0, int y, int z, int n,
+              const float* values) {
+  const std::size_t at = offsetOf(im, x0, y, z);
+  if (fmt.base == raster::TexBaseFormat::Depth) {
+    float* out = im.texels.depth.data() + at;
+    for (int i = 0; i < n; ++i) {
+      const float v = values[i];
+      out[i] = v == v ? std::clamp(v, 0.0f, 1.0f) : 0.0f;
+    }
+  } else {
+    storeTexels(fmt, values, static_cast<std::size_t>(n), im.texels.rgba.data() + 4 * at);
+  }
+}
+
+bool uploadTexels(Context& ctx, TexImage& im, const InternalFormat& fmt, int x0, int y0, int z0,
+                  int w, int h, int d, raster::PixelFormat pf, raster::PixelType pt,
+                  const TexSource& src) {
+  const bool depth = fmt.base == raster::TexBaseFormat::Depth;
+  const int band = std::max(1, std::min(h, kBandTexels / std::max(w, 1)));
+  std::vector<float> scratch;
+  try {
+    scratch.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(band) *
+                   (depth ? 1u : 4u));
+  } catch (const std::bad_alloc&) {
+    return false;
+  }
+  const raster::PixelTransfer& transfer = ctx.pixel.transfer;
+  for (int k = 0; k < d; ++k) {
+    for (int j0 = 0; j0 < h; j0 += band) {
+      const int rows = std::min(band, h - j0);
+      // The band as its own rectangle: skip the rows and images before it.
+      raster::UnpackLayout l = src.layout;
+      if (l.rowLength == 0) l.rowLength = w;
+      if (l.imageHeight == 0) l.imageHeight = h;
+      l.skipRows += j0;
+      l.skipImages += k;
+      if (depth) {
+        raster::unpackDepth(pt, l, w, rows, src.data, scratch.data());
+        raster::transferDepth(transfer, scratch.data(),
+                              static_cast<std::size_t>(w) * static_cast<std::size_t>(rows));
+      } else {
+        raster::unpackColor(pf, pt, l, w, rows, 1, src.data, scratch.data());
+        raster::transferColor(transfer, scratch.data(),
+                              static_cast<std::size_t>(w) * static_cast<std::size_t>(rows));
+      }
+      for (int j = 0; j < rows; ++j)
+        storeRow(im, fmt, x0, y0 + j0 + j, z0 + k, w,
+                 scratch.data() +
+                     static_cast<std::size_t>(j) * static_cast<std::size_t>(w) * (depth ? 1u : 4u));
+    }
+  }
+  return true;
+}
+
+}  // namespace softgl::state

@@ -52,18 +52,16 @@ std::optional<InternalFormat> internalFormatOf(GLenum f) {
     case GL_ALPHA12:
     case GL_ALPHA16:
     case GL_COMPRESSED_ALPHA:
+    case GL_ALPHA4:  // no 4-bit alpha store (as Mesa)
       return alpha(8);
-    case GL_ALPHA4:
-      return alpha(4);
     case 1:
     case GL_LUMINANCE:
     case GL_LUMINANCE8:
     case GL_LUMINANCE12:
     case GL_LUMINANCE16:
     case GL_COMPRESSED_LUMINANCE:
+    case GL_LUMINANCE4:  // no 4-bit luminance store (as Mesa)
       return luminance(8);
-    case GL_LUMINANCE4:
-      return luminance(4);
     case 2:
     case GL_LUMINANCE_ALPHA:
     case GL_LUMINANCE8_ALPHA8:
@@ -73,8 +71,8 @@ std::optional<InternalFormat> internalFormatOf(GLenum f) {
       return luminanceAlpha(8, 8);
     case GL_LUMINANCE4_ALPHA4:
       return luminanceAlpha(4, 4);
-    case GL_LUMINANCE6_ALPHA2:
-      return luminanceAlpha(6, 2);
+    case GL_LUMINANCE6_ALPHA2:  // stored as LUMINANCE8_ALPHA8 (as Mesa)
+      return luminanceAlpha(8, 8);
     case GL_LUMINANCE12_ALPHA4:
       return luminanceAlpha(8, 4);
     case GL_INTENSITY:
@@ -82,9 +80,8 @@ std::optional<InternalFormat> internalFormatOf(GLenum f) {
     case GL_INTENSITY12:
     case GL_INTENSITY16:
     case GL_COMPRESSED_INTENSITY:
+    case GL_INTENSITY4:  // no 4-bit intensity store (as Mesa)
       return intensity(8);
-    case GL_INTENSITY4:
-      return intensity(4);
     case 3:
     case GL_RGB:
     case GL_RGB8:
@@ -106,8 +103,7 @@ std::optional<InternalFormat> internalFormatOf(GLenum f) {
     case GL_RGBA16:
     case GL_COMPRESSED_RGBA:
       return rgba(8, 8, 8, 8);
-    case GL_RGBA2:
-      return rgba(2, 2, 2, 2);
+    case GL_RGBA2:  // stored as RGBA4 (as Mesa)
     case GL_RGBA4:
       return rgba(4, 4, 4, 4);
     case GL_RGB5_A1:

@@ -59,6 +59,9 @@ void getTexImage(Context& ctx, GLenum target, GLint level, GLenum format, GLenum
     packAs = raster::PixelFormat::Red;
   } else {
     loadTexels(*fmt, im.texels.rgba.data(), n, rgba.data());
+    // glGetTexImage's luminance is R alone, not glReadPixels' R + G + B (§6.1.4).
+    if (*pf == raster::PixelFormat::Luminance || *pf == raster::PixelFormat::LuminanceAlpha)
+      for (std::size_t i = 0; i < n; ++i) rgba[4 * i + 1] = rgba[4 * i + 2] = 0;
   }
   raster::packColor(packAs, *pt, packLayout(ctx.pixelStore.pack), im.width, im.height, im.depth,
                     rgba.data(), true, pixels);

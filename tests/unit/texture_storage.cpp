@@ -38,6 +38,7 @@ TEST(TextureStorage, SizedFormatsKeepTheirBits) {
   EXPECT_EQ(store(GL_R3_G3_B2, {0, 0, 0.5f, 0})[2], 170);
   // 12- and 16-bit formats are held in 8 bits.
   EXPECT_EQ(internalFormatOf(GL_RGBA16)->red, 8);
+  EXPECT_EQ(internalFormatOf(GL_RGBA2)->red, 4);
   EXPECT_EQ(store(GL_RGBA16, {1.0f / 255, 0, 0, 1})[0], 1);
 }
 

@@ -1,0 +1,143 @@
+/* Helpers of the texture cases: test images, a perspective floor and a screen quad.
+ * Colours come out of the default GL_MODULATE environment with a white vertex colour. */
+#ifndef SOFTGL_CONFORMANCE_TEX_UTIL_H
+#define SOFTGL_CONFORMANCE_TEX_UTIL_H
+
+#include <GL/gl.h>
+/* after gl.h, which Mesa's glext.h needs first */
+#include <GL/glext.h>
+#include <string.h>
+
+#include "case.h"
+
+/* An n x n RGBA8 checkerboard of `cells` x `cells` squares, colours a and b. */
+static inline void tex_checker(GLubyte* out, int n, int cells, const GLubyte a[4],
+                               const GLubyte b[4]) {
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const GLubyte* c = (((i * cells / n) + (j * cells / n)) & 1) ? b : a;
+      memcpy(out + 4 * (j * n + i), c, 4);
+    }
+}
+
+/* An n x n RGBA8 image with a smooth gradient: R = i, G = j, B = i ^ j (scaled), A = 255. */
+static inline void tex_gradient(GLubyte* out, int n) {
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      GLubyte* t = out + 4 * (j * n + i);
+      t[0] = (GLubyte)(i * 255 / (n > 1 ? n - 1 : 1));
+      t[1] = (GLubyte)(j * 255 / (n > 1 ? n - 1 : 1));
+      t[2] = (GLubyte)(((i ^ j) * 255) / (n > 1 ? 2 * n - 1 : 1));
+      t[3] = 255;
+    }
+}
+
+/* Uploads a checkerboard mipmap of GL_TEXTURE_2D from size n down to 1x1, each level a
+ * different pair of colours so the selected level is visible. */
+static inline void tex_level_colours(int n) {
+  static const GLubyte pal[12][4] = {{255, 0, 0, 255},   {255, 255, 255, 255}, {0, 200, 0, 255},
+                                     {0, 0, 0, 255},     {0, 0, 255, 255},     {255, 255, 0, 255},
+                                     {255, 0, 255, 255}, {0, 255, 255, 255},   {128, 128, 128, 255},
+                                     {255, 128, 0, 255}, {64, 0, 128, 255},    {0, 128, 64, 255}};
+  static GLubyte img[256 * 256 * 4];
+  int level = 0;
+  for (int s = n; s >= 1; s /= 2, ++level) {
+    tex_checker(img, s, s >= 8 ? 8 : s, pal[level % 12], pal[(level + 5) % 12]);
+    glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA, s, s, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
+  }
+}
+
+/* A floor plane receding from the viewer in perspective, texcoords repeating `reps` times.
+ * Fills the lower part of the viewport; the current texture state applies. */
+static inline void tex_floor(float reps) {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-1, 1, -0.75, 0.75, 1, 60);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glColor4f(1, 1, 1, 1);
+  glBegin(GL_QUADS);
+  glTexCoord2f(0, 0);
+  glVertex3f(-8, -1, -1.2f);
+  glTexCoord2f(reps, 0);
+  glVertex3f(8, -1, -1.2f);
+  glTexCoord2f(reps, reps * 4);
+  glVertex3f(8, -1, -60);
+  glTexCoord2f(0, reps * 4);
+  glVertex3f(-8, -1, -60);
+  glEnd();
+}
+
+/* A quad over window pixels [x0,x1] x [y0,y1] (pixel projection) with texcoords
+ * (s0,t0)-(s1,t1). */
+static inline void tex_quad(float x0, float y0, float x1, float y1, float s0, float t0, float s1,
+                            float t1) {
+  glColor4f(1, 1, 1, 1);
+  glBegin(GL_QUADS);
+  glTexCoord2f(s0, t0);
+  glVertex2f(x0, y0);
+  glTexCoord2f(s1, t0);
+  glVertex2f(x1, y0);
+  glTexCoord2f(s1, t1);
+  glVertex2f(x1, y1);
+  glTexCoord2f(s0, t1);
+  glVertex2f(x0, y1);
+  glEnd();
+}
+
+/* Nearest filtering and the given wrap mode on the bound GL_TEXTURE_2D. */
+static inline void tex_params(GLenum min, GLenum mag, GLenum wrap) {
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, (GLint)min);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, (GLint)mag);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, (GLint)wrap);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, (GLint)wrap);
+}
+
+/* Clears to dark grey and sets the pixel projection. */
+static inline void tex_stage(void) {
+  glClearColor(0.1f, 0.1f, 0.1f, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  case_pixel_projection();
+}
+
+/* The floor case: a level-coloured checker mipmap minified with `min`. */
+static inline int tex_floor_case(int argc, char** argv, GLenum min) {
+  case_init(argc, argv, 128, 96);
+  glClearColor(0.1f, 0.1f, 0.1f, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  tex_level_colours(64);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, (GLint)min);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glEnable(GL_TEXTURE_2D);
+  tex_floor(6);
+  log_error("after drawing");
+  GLint v;
+  glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &v);
+  log_int("GL_TEXTURE_MIN_FILTER", v);
+  return case_finish();
+}
+
+/* The wrap case: a 4x4 gradient over texcoords -1.25..2.25 with border colour
+ * (0.9, 0.2, 0.6, 1), wrap mode `wrap` on s and t, filter `filter`. */
+static inline int tex_wrap_case(int argc, char** argv, GLenum wrap, GLenum filter) {
+  case_init(argc, argv, 96, 96);
+  tex_stage();
+  GLubyte img[4 * 4 * 4];
+  tex_gradient(img, 4);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
+  tex_params(filter, filter, wrap);
+  const GLfloat border[4] = {0.9f, 0.2f, 0.6f, 1.0f};
+  glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+  log_error("after glTexParameter");
+  glEnable(GL_TEXTURE_2D);
+  tex_quad(0, 0, 96, 96, -1.25f, -1.25f, 2.25f, 2.25f);
+  GLint v;
+  glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, &v);
+  log_int("GL_TEXTURE_WRAP_S", v);
+  GLfloat got[4];
+  glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, got);
+  log_floats("GL_TEXTURE_BORDER_COLOR", 4, got);
+  return case_finish();
+}
+
+#endif

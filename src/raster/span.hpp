@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "raster/framebuffer.hpp"
+#include "raster/texture_derivatives.hpp"
 #include "raster/texture_plan.hpp"
 #include "raster/vertex.hpp"
 
@@ -31,6 +32,8 @@ struct Span {
   // written to the first of two draw buffers (GL_FRONT_AND_BACK).
   alignas(32) float coverage[kMax];
   alignas(32) float savedColor[4][kMax];
+  // Texture coordinate derivatives of the primitive (only while a unit is live).
+  TexDerivatives texDeriv;
 };
 
 struct FragmentOpsPlan;

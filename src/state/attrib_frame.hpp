@@ -6,6 +6,7 @@
 #include "state/fragment_ops_state.hpp"
 #include "state/state_groups.hpp"
 #include "state/texture_env_state.hpp"
+#include "state/texture_objects.hpp"
 
 namespace softgl::state {
 
@@ -45,6 +46,12 @@ struct AttribFrame {
   // GL_FOG_BIT: fog; GL_COLOR_BUFFER_BIT: alpha, blend, logic op;
   // GL_POINT_BIT: point parameters.
   FragmentOpsState fragmentOps;
+  // GL_TEXTURE_BIT: each unit's bound objects and those objects' parameters.
+  std::array<std::array<std::shared_ptr<TextureObject>, kTexTargetCount>, kMaxTextureUnits>
+      textureBound{};
+  std::array<std::array<TexParams, kTexTargetCount>, kMaxTextureUnits> textureParams{};
+  // GL_ENABLE_BIT and GL_TEXTURE_BIT: each unit's target enables.
+  std::array<std::array<bool, kTexTargetCount>, kMaxTextureUnits> textureEnabled{};
 };
 
 }  // namespace softgl::state

@@ -75,6 +75,7 @@ QueryResult queryLimits(Context& ctx, GLenum pname);    // implementation and fr
 QueryResult queryPixels(Context& ctx, GLenum pname);    // pixel transfer, maps, zoom, raster pos
 // Fog, alpha test, blending, logic op, point parameters.
 QueryResult queryFragmentOps(Context& ctx, GLenum pname);
+QueryResult queryTexture(Context& ctx, GLenum pname);   // texture bindings and limits
 
 // GL 1.5 §6.1.2 conversions, shared with glGetLight/glGetMaterial.
 GLint toInteger(QueryKind kind, double v);

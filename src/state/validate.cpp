@@ -170,6 +170,7 @@ void buildPrimitive(Context& ctx, pipeline::VertexPlan& vp, raster::PrimitivePla
   pp.varyingCount = ctx.fragmentOps.fog.enabled ? raster::kFog + 1
                     : colorSumOn(ctx)           ? raster::kSecondaryB + 1
                                                 : raster::kColorA + 1;
+  pp.varyingCount = std::max(pp.varyingCount, textureVaryings(ctx.fragmentPlan.texture.liveUnits));
 }
 
 void buildViewport(Context& ctx, pipeline::VertexPlan& vp) {
@@ -203,12 +204,17 @@ void validate(Context& ctx) {
   if ((d & kDirtyLighting) && colorSumOn(ctx) != ctx.fragmentPlan.colorSum)
     d |= kDirtyPrimitive | kDirtyFragment;
   pipeline::VertexPlan& vp = ctx.vertexPlan;
+  // Texture plans first: the live units decide the interpolated varyings.
+  if (d & (kDirtyTexture | kDirtyTransform)) {
+    const uint8_t live = ctx.fragmentPlan.texture.liveUnits;
+    buildTexturePlans(ctx, vp, ctx.fragmentPlan);
+    if (ctx.fragmentPlan.texture.liveUnits != live) d |= kDirtyPrimitive;
+  }
   if (d & kDirtyTransform) buildTransform(ctx, vp);
   if (d & kDirtyLighting) buildLighting(ctx, vp);
   if (d & kDirtyPrimitive) buildPrimitive(ctx, vp, ctx.primitivePlan);
   if (d & kDirtyViewport) buildViewport(ctx, vp);
   if (d & (kDirtyFragment | kDirtyFramebuffer)) buildFragment(ctx, ctx.fragmentPlan);
-  if (d & (kDirtyTexture | kDirtyTransform)) buildTexturePlans(ctx, vp, ctx.fragmentPlan);
   if (d & (kDirtyFragment | kDirtyFramebuffer)) buildFragmentOps(ctx, vp, ctx.fragmentPlan);
   if (d & kDirtyFramebuffer) vp.depthBits = ctx.framebuffer ? ctx.framebuffer->depth.bits : 0;
   ctx.dirty = 0;

@@ -109,7 +109,8 @@ void Pipeline::shadePoint(const VertexPlan& plan, const VertexBatch& batch, Shad
   Impl& p = *impl_;
   transformVertices(plan, batch, true, p.sv);
   p.shade(plan, batch);
-  out.visible = p.sv.outcode[0] == 0;
+  out.outcode = p.sv.outcode[0];
+  out.visible = out.outcode == 0;
   out.win = p.sv.win[0];
   // The raster position keeps every unit's coordinates (GL 1.5 §2.13): the
   // live units' came through texgen and the texture matrix in shade(); the

@@ -18,12 +18,17 @@ inline constexpr int kMaxPixelMapTable = 256;
 enum class PixelMapId : uint8_t { IToI, SToS, IToR, IToG, IToB, IToA, RToR, GToG, BToB, AToA };
 inline constexpr std::size_t kPixelMapCount = 10;
 
-struct PixelTransfer {
+// The modes (glPixelTransfer state): what GL_PIXEL_MODE_BIT saves.
+struct PixelTransferModes {
   std::array<float, 4> scale{1.0f, 1.0f, 1.0f, 1.0f};  // RED..ALPHA_SCALE
   std::array<float, 4> bias{};                         // RED..ALPHA_BIAS
   float depthScale = 1.0f, depthBias = 0.0f;
   int indexShift = 0, indexOffset = 0;
   bool mapColor = false, mapStencil = false;
+};
+
+// The modes and the maps (glPixelMap state, not saved by glPushAttrib).
+struct PixelTransfer : PixelTransferModes {
   // Each map holds 1 to kMaxPixelMapTable entries; initially one 0.
   // Colour maps hold [0,1] values, index maps integers stored as floats.
   std::array<std::vector<float>, kPixelMapCount> maps{std::vector<float>{0.0f},

@@ -3,6 +3,7 @@
 #include <array>
 #include <vector>
 
+#include "state/pixel_state.hpp"
 #include "state/state_groups.hpp"
 #include "state/texture_env_state.hpp"
 
@@ -19,6 +20,7 @@ struct TransformAttribs {
 struct AttribFrame {
   GLbitfield mask = 0;
   CurrentState current;
+  RasterPosition rasterPos;  // GL_CURRENT_BIT
   PointState point;
   LineState line;
   PolygonState polygon;                       // GL_POLYGON_BIT without the pattern
@@ -32,6 +34,11 @@ struct AttribFrame {
   std::vector<bool> enables;     // GL_ENABLE_BIT, in enableCapabilities() order
   ColorBufferState colorBuffer;  // GL_COLOR_BUFFER_BIT: all but readBuffer
   GLenum readBuffer = GL_FRONT;  // GL_PIXEL_MODE_BIT
+
+  // GL_PIXEL_MODE_BIT: the transfer modes and zoom (not the pixel maps).
+  raster::PixelTransferModes pixelTransfer;
+  float zoomX = 1.0f, zoomY = 1.0f;
+
   HintState hints;
   ScissorState scissor;
   GLuint listBase = 0;    // GL_LIST_BIT

@@ -16,7 +16,10 @@ void pushAttrib(Context& ctx, GLbitfield mask) {
     return ctx.setError(GL_STACK_OVERFLOW);
   AttribFrame& f = ctx.attribStack.emplace_back();
   f.mask = mask;
-  if (mask & GL_CURRENT_BIT) f.current = ctx.current;
+  if (mask & GL_CURRENT_BIT) {
+    f.current = ctx.current;
+    f.rasterPos = ctx.pixel.rasterPos;
+  }
   if (mask & GL_POINT_BIT) f.point = ctx.point;
   if (mask & GL_LINE_BIT) f.line = ctx.line;
   if (mask & GL_POLYGON_BIT) f.polygon = ctx.polygon;
@@ -36,7 +39,12 @@ void pushAttrib(Context& ctx, GLbitfield mask) {
       f.texGenEnabled[u] = ctx.texture.env.gen[u].enabled;
   }
   if (mask & GL_COLOR_BUFFER_BIT) f.colorBuffer = ctx.colorBuffer;
-  if (mask & GL_PIXEL_MODE_BIT) f.readBuffer = ctx.colorBuffer.readBuffer;
+  if (mask & GL_PIXEL_MODE_BIT) {
+    f.readBuffer = ctx.colorBuffer.readBuffer;
+    f.pixelTransfer = ctx.pixel.transfer;
+    f.zoomX = ctx.pixel.zoomX;
+    f.zoomY = ctx.pixel.zoomY;
+  }
   if (mask & GL_HINT_BIT) f.hints = ctx.hints;
   if (mask & GL_SCISSOR_BIT) f.scissor = ctx.scissor;
   if (mask & GL_LIST_BIT) f.listBase = ctx.lists.base;
@@ -51,7 +59,10 @@ void popAttrib(Context& ctx) {
   if (ctx.attribStack.empty()) return ctx.setError(GL_STACK_UNDERFLOW);
   const AttribFrame& f = ctx.attribStack.back();
   const GLbitfield mask = f.mask;
-  if (mask & GL_CURRENT_BIT) ctx.current = f.current;
+  if (mask & GL_CURRENT_BIT) {
+    ctx.current = f.current;
+    ctx.pixel.rasterPos = f.rasterPos;
+  }
   if (mask & GL_POINT_BIT) ctx.point = f.point;
   if (mask & GL_LINE_BIT) ctx.line = f.line;
   if (mask & GL_POLYGON_BIT) {
@@ -84,7 +95,12 @@ void popAttrib(Context& ctx) {
     ctx.colorBuffer = f.colorBuffer;
     ctx.colorBuffer.readBuffer = readBuffer;
   }
-  if (mask & GL_PIXEL_MODE_BIT) ctx.colorBuffer.readBuffer = f.readBuffer;
+  if (mask & GL_PIXEL_MODE_BIT) {
+    ctx.colorBuffer.readBuffer = f.readBuffer;
+    static_cast<raster::PixelTransferModes&>(ctx.pixel.transfer) = f.pixelTransfer;
+    ctx.pixel.zoomX = f.zoomX;
+    ctx.pixel.zoomY = f.zoomY;
+  }
   if (mask & GL_HINT_BIT) ctx.hints = f.hints;
   if (mask & GL_SCISSOR_BIT) ctx.scissor = f.scissor;
   if (mask & GL_LIST_BIT) ctx.lists.base = f.listBase;

@@ -4,6 +4,7 @@
 
 #include "pipeline/lighting.hpp"
 #include "pipeline/shaded_point.hpp"
+#include "pipeline/shaded_vertices.hpp"
 #include "state/gl_checks.hpp"
 
 namespace softgl::state {
@@ -34,9 +35,20 @@ void rasterPos(Context& ctx, float x, float y, float z, float w) {
   b.clear();
 
   RasterPosition& rp = ctx.pixel.rasterPos;
-  rp.valid = p.visible;
-  if (!p.visible) return;
-  const raster::Vertex& v = p.win;
+  // Clip coordinates (0, 0, 0, 0) satisfy -w <= x, y, z <= w: the position is
+  // valid (GL 1.5 §2.13 clips it as a point), only the pipeline's w > 0 plane
+  // rejects it. It maps to the viewport centre (no division by w = 0), as Mesa.
+  constexpr uint16_t kOutMinW = uint16_t{1} << 6;  // the w >= kMinClipW plane
+  const bool origin = p.outcode == kOutMinW && p.clip == glm::dvec4(0.0);
+  rp.valid = p.visible || origin;
+  if (!rp.valid) return;
+  raster::Vertex v = p.win;
+  if (origin) {
+    const pipeline::VertexPlan& vp = ctx.vertexPlan;
+    v.x = static_cast<float>(vp.viewportX + 0.5 * vp.viewportW);
+    v.y = static_cast<float>(vp.viewportY + 0.5 * vp.viewportH);
+    v.z = static_cast<float>(0.5 * (vp.depthNear + vp.depthFar));
+  }
   rp.window = {v.x, v.y, v.z, static_cast<float>(p.clip.w)};
   // The eye distance (GL 1.5 §2.13). With GL_FOG_COORDINATE_SOURCE =
   // GL_FOG_COORDINATE it is the current fog coordinate (GL 1.4); that source
@@ -51,7 +63,8 @@ void rasterPos(Context& ctx, float x, float y, float z, float w) {
   } else {
     rp.secondaryColor = clamped(cur.secondaryColor);
   }
-  rp.index = cur.index;
+  // Contexts are RGBA: the raster index is not set (GL 1.5 §2.13 sets the
+  // colour in RGBA mode, the index in colour index mode) and stays 1.
   for (std::size_t u = 0; u < rp.texcoord.size(); ++u)
     for (std::size_t k = 0; k < 4; ++k)
       rp.texcoord[u][k] = v.v[static_cast<std::size_t>(raster::kTexCoord0) + 4 * u + k];
@@ -68,7 +81,6 @@ void windowPos(Context& ctx, float x, float y, float z) {
   rp.distance = 0.0f;  // the current fog coordinate with GL_FOG_COORDINATE source (fog, not yet)
   rp.color = clamped(cur.color);
   rp.secondaryColor = clamped(cur.secondaryColor);
-  rp.index = cur.index;
   for (std::size_t u = 0; u < rp.texcoord.size(); ++u)
     for (std::size_t k = 0; k < 4; ++k) rp.texcoord[u][k] = cur.texcoord[u][static_cast<int>(k)];
 }

@@ -66,8 +66,11 @@ TEST(StatePixelRect, RasterPosTransformsAndClips) {
   EXPECT_EQ(getInt(GL_CURRENT_RASTER_POSITION_VALID), 0);
   glGetFloatv(GL_CURRENT_RASTER_COLOR, c.data());
   EXPECT_EQ(c[1], 0.25f);     // an invalid position keeps the old values
-  glRasterPos4f(1, 1, 0, 0);  // w = 0: clipped
+  glRasterPos4f(1, 1, 0, 0);  // w = 0: outside x <= w
   EXPECT_EQ(getInt(GL_CURRENT_RASTER_POSITION_VALID), 0);
+  glRasterPos4f(0, 0, 0, 0);  // (0, 0, 0, 0) satisfies -w <= x, y, z <= w
+  EXPECT_EQ(getInt(GL_CURRENT_RASTER_POSITION_VALID), 1);
+  EXPECT_EQ(rasterPos(), (std::array<float, 4>{4.0f, 4.0f, 0.5f, 0.0f}));
   glWindowPos2i(-3, 100);  // always valid, not clipped
   p = rasterPos();
   EXPECT_EQ(getInt(GL_CURRENT_RASTER_POSITION_VALID), 1);
@@ -278,6 +281,31 @@ TEST(StatePixelRect, HugeRectanglesStayBounded) {
   glPixelZoom(-1e-30f, 1e-30f);
   glDrawPixels(4, 4, GL_LUMINANCE, GL_UNSIGNED_BYTE, img.data());
   EXPECT_EQ(error(), GLenum(GL_NO_ERROR));
+}
+
+TEST(StatePixelRect, PushAttribSavesRasterPositionAndPixelModes) {
+  TestContext t(4, 4);
+  glWindowPos2i(1, 2);
+  glPixelTransferf(GL_RED_SCALE, 2.0f);
+  glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+  glPixelZoom(3.0f, 4.0f);
+  const GLfloat map[2] = {0.5f, 1.0f};
+  glPushAttrib(GL_CURRENT_BIT | GL_PIXEL_MODE_BIT);
+  glWindowPos2i(3, 3);
+  glPixelTransferf(GL_RED_SCALE, 1.0f);
+  glPixelTransferi(GL_MAP_COLOR, GL_FALSE);
+  glPixelZoom(1.0f, 1.0f);
+  glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 2, map);  // maps are not attribute state
+  glPopAttrib();
+  EXPECT_EQ(rasterPos()[0], 1.0f);
+  EXPECT_EQ(state::apitest::getFloat(GL_RED_SCALE), 2.0f);
+  EXPECT_EQ(getInt(GL_MAP_COLOR), 1);
+  EXPECT_EQ(state::apitest::getFloat(GL_ZOOM_Y), 4.0f);
+  EXPECT_EQ(getInt(GL_PIXEL_MAP_R_TO_R_SIZE), 2);
+  glPushAttrib(GL_PIXEL_MODE_BIT);
+  glRasterPos2f(5, 5);  // invalid: GL_CURRENT_BIT is not saved here
+  glPopAttrib();
+  EXPECT_EQ(getInt(GL_CURRENT_RASTER_POSITION_VALID), 0);
 }
 
 }  // namespace

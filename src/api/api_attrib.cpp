@@ -1,6 +1,8 @@
-// glPushAttrib / glPopAttrib (compiled into display lists).
+// glPushAttrib / glPopAttrib (compiled into display lists) and
+// glPushClientAttrib / glPopClientAttrib (client state: never compiled).
 #include "api/dispatch.hpp"
 #include "state/attrib_stack.hpp"
+#include "state/client_attrib_stack.hpp"
 
 using namespace softgl;
 
@@ -11,6 +13,12 @@ GLAPI void GLAPIENTRY glPushAttrib(GLbitfield mask) {
 }
 GLAPI void GLAPIENTRY glPopAttrib(void) {
   api::listed<state::popAttrib>();
+}
+GLAPI void GLAPIENTRY glPushClientAttrib(GLbitfield mask) {
+  api::immediate<state::pushClientAttrib>(mask);
+}
+GLAPI void GLAPIENTRY glPopClientAttrib(void) {
+  api::immediate<state::popClientAttrib>();
 }
 
 }  // extern "C"

@@ -76,7 +76,8 @@ class Context {
   ArrayState arrays;
   PixelStoreState pixelStore;
   ListState lists;
-  std::vector<AttribFrame> attribStack;  // glPushAttrib, at most kMaxAttribStackDepth
+  std::vector<AttribFrame> attribStack;              // glPushAttrib, at most kMaxAttribStackDepth
+  std::vector<ClientAttribFrame> clientAttribStack;  // at most kMaxClientAttribStackDepth
   // Each area below has its own header and owner (see the header comments).
   TextureState texture;
   FragmentOpsState fragmentOps;

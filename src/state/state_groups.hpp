@@ -19,8 +19,9 @@ constexpr int kMaxModelviewStackDepth = 32;   // as Mesa, spec minimum 32
 constexpr int kMaxProjectionStackDepth = 32;  // as Mesa, spec minimum 2
 constexpr int kMaxTextureStackDepth = 10;     // as Mesa, spec minimum 2
 constexpr int kMaxListNesting = 64;
-constexpr int kMaxViewportDim = 16384;  // GL_MAX_VIEWPORT_DIMS
-constexpr int kMaxAttribStackDepth = 16;
+constexpr int kMaxViewportDim = 16384;          // GL_MAX_VIEWPORT_DIMS
+constexpr int kMaxAttribStackDepth = 16;        // as Mesa
+constexpr int kMaxClientAttribStackDepth = 16;  // as Mesa
 // Supported point sizes and line widths (GL_POINT_SIZE_RANGE,
 // GL_LINE_WIDTH_RANGE, *_GRANULARITY; aliased and smooth alike). Sizes are
 // clamped to these at validate().

@@ -200,8 +200,12 @@ void getPointerv(Context& ctx, GLenum pname, void** params) {
     case GL_TEXTURE_COORD_ARRAY_POINTER:
       a = &activeTexCoords(ctx);
       break;
-    // GL_FEEDBACK_BUFFER_POINTER / GL_SELECTION_BUFFER_POINTER arrive with
-    // feedback and selection; until then they are unknown names.
+    case GL_FEEDBACK_BUFFER_POINTER:
+      if (params) *params = ctx.selectFeedback.feedback.data;
+      return;
+    case GL_SELECTION_BUFFER_POINTER:
+      if (params) *params = ctx.selectFeedback.selectBuffer;
+      return;
     default:
       return ctx.setError(GL_INVALID_ENUM);
   }

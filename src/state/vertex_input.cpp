@@ -4,6 +4,7 @@
 
 #include "state/gl_checks.hpp"
 #include "state/lighting.hpp"
+#include "state/render_mode.hpp"
 
 namespace softgl::state {
 
@@ -22,10 +23,7 @@ void begin(Context& ctx, GLenum mode) {
 void end(Context& ctx) {
   if (!ctx.insideBeginEnd) return ctx.setError(GL_INVALID_OPERATION);
   ctx.insideBeginEnd = false;
-  if (ctx.framebuffer && ctx.batch.size() > 0) {
-    validate(ctx);
-    ctx.pipeline.draw(ctx.vertexPlan, ctx.primitive, ctx.batch, ctx.rasterizer);
-  }
+  drawBatch(ctx);
   ctx.batch.clear();
 }
 

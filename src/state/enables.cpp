@@ -39,8 +39,28 @@ constexpr GLenum kCapabilities[] = {
     GL_CLIP_PLANE3,
     GL_CLIP_PLANE4,
     GL_CLIP_PLANE5,
+    GL_AUTO_NORMAL,
+    GL_MAP1_COLOR_4,
+    GL_MAP1_INDEX,
+    GL_MAP1_NORMAL,
+    GL_MAP1_TEXTURE_COORD_1,
+    GL_MAP1_TEXTURE_COORD_2,
+    GL_MAP1_TEXTURE_COORD_3,
+    GL_MAP1_TEXTURE_COORD_4,
+    GL_MAP1_VERTEX_3,
+    GL_MAP1_VERTEX_4,
+    GL_MAP2_COLOR_4,
+    GL_MAP2_INDEX,
+    GL_MAP2_NORMAL,
+    GL_MAP2_TEXTURE_COORD_1,
+    GL_MAP2_TEXTURE_COORD_2,
+    GL_MAP2_TEXTURE_COORD_3,
+    GL_MAP2_TEXTURE_COORD_4,
+    GL_MAP2_VERTEX_3,
+    GL_MAP2_VERTEX_4,
 };
 static_assert(kMaxLights == 8 && kMaxClipPlanes == 6, "kCapabilities lists each light and plane");
+static_assert(kEvalTargets == 9, "kCapabilities lists each map");
 
 }  // namespace
 
@@ -59,7 +79,15 @@ std::optional<EnableSlot> enableSlot(Context& ctx, GLenum cap) {
     TexGenUnit& g = ctx.texture.env.gen[static_cast<size_t>(ctx.transform.activeTexture)];
     return EnableSlot{&g.enabled[cap - GL_TEXTURE_GEN_S], kDirtyTexture};
   }
+  // Evaluator maps change no plan: evaluation happens before the vertex path.
+  EvalAttribs& eval = ctx.evaluators.attribs;
+  if (cap >= GL_MAP1_COLOR_4 && cap < GL_MAP1_COLOR_4 + static_cast<GLenum>(kEvalTargets))
+    return EnableSlot{&eval.map1Enabled[cap - GL_MAP1_COLOR_4], 0};
+  if (cap >= GL_MAP2_COLOR_4 && cap < GL_MAP2_COLOR_4 + static_cast<GLenum>(kEvalTargets))
+    return EnableSlot{&eval.map2Enabled[cap - GL_MAP2_COLOR_4], 0};
   switch (cap) {
+    case GL_AUTO_NORMAL:
+      return EnableSlot{&eval.autoNormal, 0};
     case GL_LIGHTING:
       return EnableSlot{&ctx.lighting.enabled, kDirtyLighting};
     case GL_COLOR_MATERIAL:

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "state/attrib_stack.hpp"
+#include "state/client_attrib_stack.hpp"
 #include "state/enables.hpp"
 #include "state/fragment_state.hpp"
 #include "state/lighting.hpp"
@@ -89,6 +90,43 @@ TEST(StateAttribStack, CurrentBitRestoresTheCurrentAttributes) {
   popAttrib(ctx);
   EXPECT_EQ(ctx.current.color, glm::vec4(0.5f));
   EXPECT_EQ(ctx.current.normal, glm::vec3(0, 0, 1));
+}
+
+TEST(StateAttribStack, EvalBitAndEnableBitRestoreTheMapEnables) {
+  Context ctx({});
+  pushAttrib(ctx, GL_EVAL_BIT);
+  setEnabled(ctx, GL_MAP2_VERTEX_4, true);
+  setEnabled(ctx, GL_AUTO_NORMAL, true);
+  ctx.evaluators.attribs.grid1n = 5;
+  popAttrib(ctx);
+  EXPECT_FALSE(ctx.evaluators.attribs.map2Enabled[kEvalVertex4]);
+  EXPECT_FALSE(ctx.evaluators.attribs.autoNormal);
+  EXPECT_EQ(ctx.evaluators.attribs.grid1n, 1);
+  pushAttrib(ctx, GL_ENABLE_BIT);
+  setEnabled(ctx, GL_MAP1_INDEX, true);
+  popAttrib(ctx);
+  EXPECT_FALSE(ctx.evaluators.attribs.map1Enabled[kEvalIndex]);
+}
+
+TEST(StateAttribStack, ClientStackRestoresPixelStoreAndArrays) {
+  Context ctx({});
+  popClientAttrib(ctx);
+  EXPECT_EQ(ctx.error, GL_STACK_UNDERFLOW);
+  ctx.error = GL_NO_ERROR;
+  pushClientAttrib(ctx, GL_CLIENT_PIXEL_STORE_BIT);
+  ctx.pixelStore.unpack.alignment = 1;
+  ctx.arrays.vertex.enabled = true;
+  popClientAttrib(ctx);
+  EXPECT_EQ(ctx.pixelStore.unpack.alignment, 4);
+  EXPECT_TRUE(ctx.arrays.vertex.enabled);
+  pushClientAttrib(ctx, GL_CLIENT_ALL_ATTRIB_BITS);
+  ctx.arrays.vertex.enabled = false;
+  popClientAttrib(ctx);
+  EXPECT_TRUE(ctx.arrays.vertex.enabled);
+  for (int i = 0; i < kMaxClientAttribStackDepth; ++i) pushClientAttrib(ctx, 0);
+  EXPECT_EQ(ctx.error, GL_NO_ERROR);
+  pushClientAttrib(ctx, 0);
+  EXPECT_EQ(ctx.error, GL_STACK_OVERFLOW);
 }
 
 }  // namespace

@@ -201,11 +201,13 @@ void PrimitiveOutput::outline(const uint32_t* idx, const PolygonRef& p, uint16_t
   fixInvW(s_.win.data(), s_.w.data(), n);
   if (mode == PolygonMode::Line) {
     const float offset = plan_.offsetLine ? offsetFor(s_.win.data(), n) : 0.0f;
+    // The stipple counter restarts at the polygon's first rasterized edge
+    // only (GL 1.5 §3.5.4); the edges continue its pattern.
+    sink_.resetLineStipple();
     for (std::size_t k = 0; k < n; ++k) {
       if (!s_.edge[k]) continue;
       raster::Vertex a = s_.win[k];
       if (plan_.flatShade) applyFlat(a, p.provoking, back);
-      sink_.resetLineStipple();  // each polygon edge starts its own stipple
       sink_.line(a, s_.win[(k + 1) % n], offset);
     }
   } else {

@@ -199,7 +199,7 @@ TEST(PipelineFacing, TwoSidedLightingPicksBackColours) {
   EXPECT_FLOAT_EQ(s.lines[0].v[0].v[raster::kColorR], 1.0f);
 }
 
-TEST(PipelinePolygonMode, LineModeDrawsFlaggedEdgesWithStippleResets) {
+TEST(PipelinePolygonMode, LineModeDrawsFlaggedEdgesWithOneStippleReset) {
   VertexPlan plan = test::basicPlan();
   plan.polygonModeFront = PolygonMode::Line;
   VertexBatch b = circle(4);
@@ -211,7 +211,8 @@ TEST(PipelinePolygonMode, LineModeDrawsFlaggedEdgesWithStippleResets) {
   EXPECT_EQ(vertexId(s.lines[0].v[1]), 1);
   EXPECT_EQ(vertexId(s.lines[1].v[0]), 2);
   EXPECT_EQ(vertexId(s.lines[2].v[1]), 0);
-  EXPECT_EQ(s.events, (std::vector<char>{'R', 'L', 'R', 'L', 'R', 'L'}));
+  // The counter restarts at the polygon's first edge only (GL 1.5 §3.5.4).
+  EXPECT_EQ(s.events, (std::vector<char>{'R', 'L', 'L', 'L'}));
 }
 
 TEST(PipelinePolygonMode, StripsIgnoreEdgeFlags) {

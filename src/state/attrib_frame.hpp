@@ -1,10 +1,14 @@
 #pragma once
-// One glPushAttrib entry: the groups named by the mask, copied by value.
+// One glPushAttrib / glPushClientAttrib entry: the groups named by the mask,
+// copied by value. To add state to a group: add the member here (next to the
+// group's other members) and copy it in that group's entry of kAttribGroups
+// (attrib_stack.cpp) or kClientAttribGroups (client_attrib_stack.cpp).
 #include <array>
 #include <vector>
 
 #include "state/fragment_ops_state.hpp"
 #include "state/pixel_state.hpp"
+#include "state/evaluator_state.hpp"
 #include "state/state_groups.hpp"
 #include "state/texture_env_state.hpp"
 #include "state/texture_objects.hpp"
@@ -59,6 +63,13 @@ struct AttribFrame {
   std::array<std::array<TexParams, kTexTargetCount>, kMaxTextureUnits> textureParams{};
   // GL_ENABLE_BIT and GL_TEXTURE_BIT: each unit's target enables.
   std::array<std::array<bool, kTexTargetCount>, kMaxTextureUnits> textureEnabled{};
+  EvalAttribs eval;                           // GL_EVAL_BIT (map enables in `enables` too)
+};
+
+struct ClientAttribFrame {
+  GLbitfield mask = 0;
+  PixelStoreState pixelStore;  // GL_CLIENT_PIXEL_STORE_BIT
+  ArrayState arrays;           // GL_CLIENT_VERTEX_ARRAY_BIT
 };
 
 }  // namespace softgl::state

@@ -6,10 +6,8 @@
 
 namespace softgl::state {
 
-// GL_EVAL_BIT and GL_MULTISAMPLE_BIT are accepted; their state does not
-// exist yet (later issues), so there is nothing of theirs to save.
-// When that state arrives it must be added to AttribFrame and to both
-// functions below.
+// GL_MULTISAMPLE_BIT: with no multisample buffers its state is the enables
+// (saved under GL_ENABLE_BIT) and the sample coverage value.
 
 namespace {
 
@@ -90,6 +88,7 @@ void pushAttrib(Context& ctx, GLbitfield mask) {
     saveTextureBindings(ctx, f);
   }
   if (mask & (GL_FOG_BIT | GL_COLOR_BUFFER_BIT | GL_POINT_BIT)) f.fragmentOps = ctx.fragmentOps;
+  if (mask & GL_EVAL_BIT) f.eval = ctx.evaluators.attribs;
 }
 
 void popAttrib(Context& ctx) {
@@ -146,6 +145,7 @@ void popAttrib(Context& ctx) {
   if (mask & GL_HINT_BIT) ctx.hints = f.hints;
   if (mask & GL_SCISSOR_BIT) ctx.scissor = f.scissor;
   if (mask & GL_LIST_BIT) ctx.lists.base = f.listBase;
+  if (mask & GL_EVAL_BIT) ctx.evaluators.attribs = f.eval;
   if (mask & GL_TEXTURE_BIT) {
     ctx.transform.activeTexture = f.activeTexture;
     ctx.texture.env = f.textureEnv;

@@ -76,6 +76,7 @@ QueryResult queryPixels(Context& ctx, GLenum pname);    // pixel transfer, maps,
 // Fog, alpha test, blending, logic op, point parameters.
 QueryResult queryFragmentOps(Context& ctx, GLenum pname);
 QueryResult queryTexture(Context& ctx, GLenum pname);   // texture bindings and limits
+QueryResult queryModes(Context& ctx, GLenum pname);  // select, feedback, eval grids, attrib stacks
 
 // GL 1.5 §6.1.2 conversions, shared with glGetLight/glGetMaterial.
 GLint toInteger(QueryKind kind, double v);

@@ -81,6 +81,7 @@ OSMesaContext createContext(const ContextRequest& r, OSMesaContext share) {
   ctx->framebuffer.stencil.bits = config.stencilBits;
   ctx->framebuffer.accum.bits = config.accumBits;
   if (share) ctx->gl.lists.lists = share->gl.lists.lists;
+  if (share) ctx->gl.buffers.names = share->gl.buffers.names;  // buffer objects too (appendix D)
   return ctx;
 }
 

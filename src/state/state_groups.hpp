@@ -186,14 +186,17 @@ struct ArrayPointer {
   GLenum type = GL_FLOAT;
   GLsizei stride = 0;  // as given; 0 means tightly packed
   const void* pointer = nullptr;
+  // GL_*_ARRAY_BUFFER_BINDING, captured by gl*Pointer; with a buffer the
+  // pointer is an offset into its store (state/vertex_array_buffers.hpp).
+  GLuint buffer = 0;
 };
 
 struct ArrayState {
-  ArrayPointer vertex{false, 4, GL_FLOAT, 0, nullptr};
-  ArrayPointer normal{false, 3, GL_FLOAT, 0, nullptr};
-  ArrayPointer color{false, 4, GL_FLOAT, 0, nullptr};
-  ArrayPointer index{false, 1, GL_FLOAT, 0, nullptr};
-  ArrayPointer edgeFlag{false, 1, GL_UNSIGNED_BYTE, 0, nullptr};
+  ArrayPointer vertex{false, 4, GL_FLOAT, 0, nullptr, 0};
+  ArrayPointer normal{false, 3, GL_FLOAT, 0, nullptr, 0};
+  ArrayPointer color{false, 4, GL_FLOAT, 0, nullptr, 0};
+  ArrayPointer index{false, 1, GL_FLOAT, 0, nullptr, 0};
+  ArrayPointer edgeFlag{false, 1, GL_UNSIGNED_BYTE, 0, nullptr, 0};
   std::array<ArrayPointer, kMaxTextureUnits> texcoord{};
   GLenum clientActiveTexture = GL_TEXTURE0;
 };

@@ -29,6 +29,7 @@ void setPointer(Context& ctx, ArrayPointer& array, bool sizeOk, bool typeOk, GLi
   array.type = type;
   array.stride = stride;
   array.pointer = pointer;
+  array.buffer = ctx.buffers.arrayBuffer;  // GL 1.5 §2.9.1: the pointer is then an offset
 }
 
 ArrayPointer& activeTexCoords(Context& ctx) {
@@ -162,20 +163,22 @@ void interleavedArrays(Context& ctx, GLenum format, GLsizei stride, const void* 
   const GLsizei vertexOffset = normalOffset + normalBytes;
   const GLsizei s = stride != 0 ? stride : vertexOffset + f->vertexSize * kF;
   const auto* base = static_cast<const unsigned char*>(pointer);
+  const GLuint buffer = ctx.buffers.arrayBuffer;  // every array it sets sources it
 
   ArrayState& a = ctx.arrays;
   a.edgeFlag.enabled = false;
   a.index.enabled = false;
   ArrayPointer& tex = activeTexCoords(ctx);
   tex.enabled = f->texSize != 0;
-  if (tex.enabled) tex = {true, f->texSize, GL_FLOAT, s, base};
+  if (tex.enabled) tex = {true, f->texSize, GL_FLOAT, s, base, buffer};
   a.color.enabled = f->colorSize != 0;
   if (a.color.enabled)
-    a.color = {true, f->colorSize, f->colorUbyte ? GLenum(GL_UNSIGNED_BYTE) : GLenum(GL_FLOAT), s,
-               base + colorOffset};
+    a.color = {
+        true, f->colorSize,       f->colorUbyte ? GLenum(GL_UNSIGNED_BYTE) : GLenum(GL_FLOAT),
+        s,    base + colorOffset, buffer};
   a.normal.enabled = f->normal;
-  if (a.normal.enabled) a.normal = {true, 3, GL_FLOAT, s, base + normalOffset};
-  a.vertex = {true, f->vertexSize, GL_FLOAT, s, base + vertexOffset};
+  if (a.normal.enabled) a.normal = {true, 3, GL_FLOAT, s, base + normalOffset, buffer};
+  a.vertex = {true, f->vertexSize, GL_FLOAT, s, base + vertexOffset, buffer};
 }
 
 void getPointerv(Context& ctx, GLenum pname, void** params) {

@@ -2,12 +2,15 @@
 // glDrawElements, glDrawRangeElements, executed now or compiled into a list.
 // An element is read from its arrays and fed through vertex_input.hpp, in the
 // specification's order with the vertex last.
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <memory>
 #include <type_traits>
 
 #include "state/gl_checks.hpp"
 #include "state/int_conversion.hpp"
+#include "state/vertex_array_buffers.hpp"
 #include "state/vertex_arrays.hpp"
 #include "state/vertex_input.hpp"
 
@@ -69,28 +72,12 @@ glm::vec4 loadElement(const unsigned char* p, int size, bool normalized) {
   return v;
 }
 
-size_t typeBytes(GLenum type) {
-  switch (type) {
-    case GL_BYTE:
-    case GL_UNSIGNED_BYTE:
-      return 1;
-    case GL_SHORT:
-    case GL_UNSIGNED_SHORT:
-      return 2;
-    case GL_DOUBLE:
-      return 8;
-    default:
-      return 4;
-  }
-}
-
-glm::vec4 fetch(const ArrayPointer& a, bool normalized, GLint i) {
-  const size_t stride = a.stride != 0 ? static_cast<size_t>(a.stride)
-                                      : static_cast<size_t>(a.size) * typeBytes(a.type);
+glm::vec4 fetch(const ArrayPointer& a, const unsigned char* base, bool normalized, GLint i) {
   // Signed index arithmetic: a negative element lies before the pointer as GL
-  // defines it (the caller's memory, the caller's responsibility).
-  const unsigned char* p = static_cast<const unsigned char*>(a.pointer) +
-                           static_cast<std::ptrdiff_t>(i) * static_cast<std::ptrdiff_t>(stride);
+  // defines it (the caller's memory, the caller's responsibility; elements
+  // in buffers are bounds-checked before the draw).
+  const unsigned char* p =
+      base + static_cast<std::ptrdiff_t>(i) * static_cast<std::ptrdiff_t>(arrayStride(a));
   switch (a.type) {
     case GL_BYTE:
       return loadElement<GLbyte>(p, a.size, normalized);
@@ -111,18 +98,33 @@ glm::vec4 fetch(const ArrayPointer& a, bool normalized, GLint i) {
   }
 }
 
-// The enabled arrays in client memory. An enabled array without a pointer
-// is skipped rather than read through null.
+// The enabled arrays, in client memory or in buffers. An enabled array
+// without data (no pointer) is skipped rather than read through null.
 struct ClientArrays {
-  const ArrayState& state;
+  const Context& ctx;
   uint32_t mask = 0;
-  explicit ClientArrays(const ArrayState& s) : state(s) {
+  std::array<const unsigned char*, kAttrs> base{};
+  explicit ClientArrays(const Context& c) : ctx(c) {
     for (int a = 0; a < kAttrs; ++a) {
-      const ArrayPointer& p = arrayOf(s, a);
-      if (p.enabled && p.pointer) mask |= bit(a);
+      const ArrayPointer& p = arrayOf(c.arrays, a);
+      if (!p.enabled) continue;
+      base[static_cast<size_t>(a)] = arrayData(c, p);
+      if (base[static_cast<size_t>(a)]) mask |= bit(a);
     }
   }
-  glm::vec4 get(int a, GLint i) const { return fetch(arrayOf(state, a), normalizes(a), i); }
+  glm::vec4 get(int a, GLint i) const {
+    return fetch(arrayOf(ctx.arrays, a), base[static_cast<size_t>(a)], normalizes(a), i);
+  }
+  // GL_INVALID_OPERATION if elements lo..hi reach outside a buffer's store
+  // or a source is mapped (vertex_array_buffers.hpp).
+  GLenum readError(int64_t lo, int64_t hi) const {
+    for (int a = 0; a < kAttrs; ++a) {
+      if (!(mask & bit(a))) continue;
+      const GLenum e = checkArrayRead(ctx, arrayOf(ctx.arrays, a), lo, hi);
+      if (e != GL_NO_ERROR) return e;
+    }
+    return GL_NO_ERROR;
+  }
 };
 
 // The same arrays read at compile time: element k of the draw is values[a][k].
@@ -223,7 +225,7 @@ GLenum elementsError(const Context& ctx, GLenum mode, GLsizei count, GLenum type
 // Reads `count` elements (element(k) gives the array index) into a capture.
 template <class Element>
 std::shared_ptr<const CapturedArrays> capture(const Context& ctx, GLsizei count, Element element) {
-  const ClientArrays src(ctx.arrays);
+  const ClientArrays src(ctx);
   auto cap = std::make_shared<CapturedArrays>();
   cap->mask = src.mask;
   for (int a = 0; a < kAttrs; ++a) {
@@ -237,6 +239,44 @@ std::shared_ptr<const CapturedArrays> capture(const Context& ctx, GLsizei count,
 
 GLint identity(GLsizei k) {
   return k;
+}
+
+// The smallest and largest of count > 0 indices.
+struct IndexRange {
+  int64_t lo = 0, hi = 0;
+};
+IndexRange indexRange(GLenum type, const void* indices, GLsizei count) {
+  IndexRange r{INT64_MAX, 0};
+  for (GLsizei k = 0; k < count; ++k) {
+    const int64_t i = indexAt(type, indices, k);
+    r.lo = std::min(r.lo, i);
+    r.hi = std::max(r.hi, i);
+  }
+  return r;
+}
+
+// What the arrays of glDrawArrays(first, count) read, or the error.
+GLenum arraysReadError(const ClientArrays& src, GLint first, GLsizei count) {
+  if (count == 0) return GL_NO_ERROR;
+  return src.readError(first, int64_t{first} + count - 1);
+}
+
+// The indices of glDrawElements in memory (null: nothing to draw) and the
+// error of reading them and the elements they name.
+struct ElementRead {
+  const void* indices = nullptr;
+  GLenum error = GL_NO_ERROR;
+};
+ElementRead readElements(const Context& ctx, const ClientArrays& src, GLsizei count, GLenum type,
+                         const void* indices) {
+  ElementRead r;
+  if (count == 0) return r;
+  r.indices = elementIndices(ctx, count, type, indices, r.error);
+  if (!r.indices) return r;
+  const IndexRange range = indexRange(type, r.indices, count);
+  r.error = src.readError(range.lo, range.hi);
+  if (r.error != GL_NO_ERROR) r.indices = nullptr;
+  return r;
 }
 
 // The compiled draw: the checks that only the context at execution time can
@@ -261,23 +301,31 @@ GLenum argumentError(GLenum mode, GLsizei count) {
 }  // namespace
 
 void arrayElement(Context& ctx, GLint i) {
-  emitElement(ctx, ClientArrays(ctx.arrays), i);
+  const ClientArrays src(ctx);
+  const GLenum e = src.readError(i, i);
+  if (e != GL_NO_ERROR) return ctx.setError(e);
+  emitElement(ctx, src, i);
 }
 
 void drawArrays(Context& ctx, GLenum mode, GLint first, GLsizei count) {
-  const GLenum e =
+  GLenum e =
       first < 0 && !ctx.insideBeginEnd ? GLenum(GL_INVALID_VALUE) : drawError(ctx, mode, count);
   if (e != GL_NO_ERROR) return ctx.setError(e);
-  drawElementsFrom(ctx, mode, ClientArrays(ctx.arrays), count,
-                   [first](GLsizei k) { return first + k; });
+  const ClientArrays src(ctx);
+  e = arraysReadError(src, first, count);
+  if (e != GL_NO_ERROR) return ctx.setError(e);
+  drawElementsFrom(ctx, mode, src, count, [first](GLsizei k) { return first + k; });
 }
 
 void drawElements(Context& ctx, GLenum mode, GLsizei count, GLenum type, const void* indices) {
   const GLenum e = elementsError(ctx, mode, count, type);
   if (e != GL_NO_ERROR) return ctx.setError(e);
-  if (!indices) return;  // no element array buffers yet: nothing to read
-  drawElementsFrom(ctx, mode, ClientArrays(ctx.arrays), count, [type, indices](GLsizei k) {
-    return static_cast<GLint>(indexAt(type, indices, k));
+  const ClientArrays src(ctx);
+  const ElementRead r = readElements(ctx, src, count, type, indices);
+  if (r.error != GL_NO_ERROR) return ctx.setError(r.error);
+  if (!r.indices) return;  // null client indices: nothing to read
+  drawElementsFrom(ctx, mode, src, count, [type, ind = r.indices](GLsizei k) {
+    return static_cast<GLint>(indexAt(type, ind, k));
   });
 }
 
@@ -290,12 +338,18 @@ void drawRangeElements(Context& ctx, GLenum mode, GLuint start, GLuint end, GLsi
 }
 
 void recordArrayElement(Context& ctx, GLint i) {
+  const GLenum e = ClientArrays(ctx).readError(i, i);
+  if (e != GL_NO_ERROR) {
+    ctx.lists.pending.commands.emplace_back([e](Context& c) { c.setError(e); });
+    return;
+  }
   auto cap = capture(ctx, 1, [i](GLsizei) { return i; });
   ctx.lists.pending.commands.emplace_back([cap](Context& c) { emitElement(c, *cap, 0); });
 }
 
 void recordDrawArrays(Context& ctx, GLenum mode, GLint first, GLsizei count) {
-  const GLenum e = first < 0 ? GLenum(GL_INVALID_VALUE) : argumentError(mode, count);
+  GLenum e = first < 0 ? GLenum(GL_INVALID_VALUE) : argumentError(mode, count);
+  if (e == GL_NO_ERROR) e = arraysReadError(ClientArrays(ctx), first, count);
   const GLsizei n = e == GL_NO_ERROR ? count : 0;
   recordDraw(ctx, mode, e, n, capture(ctx, n, [first](GLsizei k) { return first + k; }));
 }
@@ -304,9 +358,14 @@ void recordDrawElements(Context& ctx, GLenum mode, GLsizei count, GLenum type,
                         const void* indices) {
   GLenum e = argumentError(mode, count);
   if (e == GL_NO_ERROR && !validIndexType(type)) e = GL_INVALID_ENUM;
-  const GLsizei n = e == GL_NO_ERROR && indices ? count : 0;
-  recordDraw(ctx, mode, e, n, capture(ctx, n, [type, indices](GLsizei k) {
-               return static_cast<GLint>(indexAt(type, indices, k));
+  ElementRead r;
+  if (e == GL_NO_ERROR) {
+    r = readElements(ctx, ClientArrays(ctx), count, type, indices);
+    e = r.error;
+  }
+  const GLsizei n = e == GL_NO_ERROR && r.indices ? count : 0;
+  recordDraw(ctx, mode, e, n, capture(ctx, n, [type, ind = r.indices](GLsizei k) {
+               return static_cast<GLint>(indexAt(type, ind, k));
              }));
 }
 

@@ -74,3 +74,33 @@ GLAPI void APIENTRY glDrawRangeElements(GLenum mode, GLuint start, GLuint end, G
 }
 
 }  // extern "C"
+
+// GL 1.4 multi-draws and the EXT names of the GL 1.2/1.4 draws
+// (EXT_draw_range_elements, EXT_multi_draw_arrays).
+extern "C" {
+
+GLAPI void APIENTRY glMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count,
+                                      GLsizei primcount) {
+  drawOrRecord<state::multiDrawArrays, state::recordMultiDrawArrays>(mode, first, count, primcount);
+}
+GLAPI void APIENTRY glMultiDrawElements(GLenum mode, const GLsizei* count, GLenum type,
+                                        const void* const* indices, GLsizei primcount) {
+  drawOrRecord<state::multiDrawElements, state::recordMultiDrawElements>(mode, count, type, indices,
+                                                                         primcount);
+}
+GLAPI void APIENTRY glMultiDrawArraysEXT(GLenum mode, const GLint* first, const GLsizei* count,
+                                         GLsizei primcount) {
+  drawOrRecord<state::multiDrawArrays, state::recordMultiDrawArrays>(mode, first, count, primcount);
+}
+GLAPI void APIENTRY glMultiDrawElementsEXT(GLenum mode, const GLsizei* count, GLenum type,
+                                           const void* const* indices, GLsizei primcount) {
+  drawOrRecord<state::multiDrawElements, state::recordMultiDrawElements>(mode, count, type, indices,
+                                                                         primcount);
+}
+GLAPI void APIENTRY glDrawRangeElementsEXT(GLenum mode, GLuint start, GLuint end, GLsizei count,
+                                           GLenum type, const void* indices) {
+  drawOrRecord<state::drawRangeElements, state::recordDrawRangeElements>(mode, start, end, count,
+                                                                         type, indices);
+}
+
+}  // extern "C"

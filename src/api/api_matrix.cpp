@@ -55,6 +55,19 @@ GLAPI void GLAPIENTRY glMultTransposeMatrixf(const GLfloat* m) {
 GLAPI void GLAPIENTRY glMultTransposeMatrixd(const GLdouble* m) {
   api::listed<state::multTransposeMatrix>(copyMatrix(m));
 }
+// ARB_transpose_matrix names of the four above.
+GLAPI void GLAPIENTRY glLoadTransposeMatrixfARB(const GLfloat* m) {
+  api::listed<state::loadTransposeMatrix>(copyMatrix(m));
+}
+GLAPI void GLAPIENTRY glLoadTransposeMatrixdARB(const GLdouble* m) {
+  api::listed<state::loadTransposeMatrix>(copyMatrix(m));
+}
+GLAPI void GLAPIENTRY glMultTransposeMatrixfARB(const GLfloat* m) {
+  api::listed<state::multTransposeMatrix>(copyMatrix(m));
+}
+GLAPI void GLAPIENTRY glMultTransposeMatrixdARB(const GLdouble* m) {
+  api::listed<state::multTransposeMatrix>(copyMatrix(m));
+}
 GLAPI void GLAPIENTRY glPushMatrix(void) {
   api::listed<state::pushMatrix>();
 }

@@ -3,6 +3,7 @@
 #include <array>
 #include <vector>
 
+#include "state/multisample_state.hpp"
 #include "state/state_groups.hpp"
 #include "state/texture_env_state.hpp"
 
@@ -41,6 +42,7 @@ struct AttribFrame {
   // texgen enables of every unit.
   TextureEnvState textureEnv;
   std::array<std::array<bool, 4>, kMaxTextureUnits> texGenEnabled{};
+  MultisampleState multisample;  // GL_MULTISAMPLE_BIT (its enables and coverage)
 };
 
 }  // namespace softgl::state

@@ -5,7 +5,7 @@
 
 namespace softgl::state {
 
-// GL_FOG_BIT, GL_EVAL_BIT and GL_MULTISAMPLE_BIT are accepted; their state
+// GL_FOG_BIT and GL_EVAL_BIT are accepted; their state
 // does not exist yet (later issues), so there is nothing of theirs to save.
 // When that state arrives it must be added to AttribFrame and to both
 // functions below.
@@ -44,6 +44,7 @@ void pushAttrib(Context& ctx, GLbitfield mask) {
     f.activeTexture = ctx.transform.activeTexture;
     f.textureEnv = ctx.texture.env;
   }
+  if (mask & GL_MULTISAMPLE_BIT) f.multisample = ctx.multisample;
 }
 
 void popAttrib(Context& ctx) {
@@ -92,6 +93,7 @@ void popAttrib(Context& ctx) {
     ctx.transform.activeTexture = f.activeTexture;
     ctx.texture.env = f.textureEnv;
   }
+  if (mask & GL_MULTISAMPLE_BIT) ctx.multisample = f.multisample;
   ctx.attribStack.pop_back();
   ctx.dirty |= kDirtyAll & ~static_cast<uint32_t>(kDirtyFramebuffer);
 }

@@ -18,6 +18,7 @@
 #include "state/evaluator_state.hpp"
 #include "state/fragment_ops_state.hpp"
 #include "state/gl_types.hpp"
+#include "state/multisample_state.hpp"
 #include "state/pixel_state.hpp"
 #include "state/select_feedback_state.hpp"
 #include "state/state_groups.hpp"
@@ -84,6 +85,7 @@ class Context {
   SelectFeedbackState selectFeedback;
   EvaluatorState evaluators;
   BufferObjectState buffers;
+  MultisampleState multisample;
 
   // --- Begin/End ------------------------------------------------------------
   bool insideBeginEnd = false;

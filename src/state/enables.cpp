@@ -39,6 +39,10 @@ constexpr GLenum kCapabilities[] = {
     GL_CLIP_PLANE3,
     GL_CLIP_PLANE4,
     GL_CLIP_PLANE5,
+    GL_MULTISAMPLE,
+    GL_SAMPLE_ALPHA_TO_COVERAGE,
+    GL_SAMPLE_ALPHA_TO_ONE,
+    GL_SAMPLE_COVERAGE,
 };
 static_assert(kMaxLights == 8 && kMaxClipPlanes == 6, "kCapabilities lists each light and plane");
 
@@ -95,6 +99,16 @@ std::optional<EnableSlot> enableSlot(Context& ctx, GLenum cap) {
       return EnableSlot{&ctx.line.smooth, kDirtyPrimitive};
     case GL_POLYGON_SMOOTH:
       return EnableSlot{&ctx.polygon.smooth, kDirtyPrimitive};
+    // Multisample enables: no stage reads them while GL_SAMPLE_BUFFERS is 0
+    // (state/multisample_state.hpp), so nothing becomes dirty.
+    case GL_MULTISAMPLE:
+      return EnableSlot{&ctx.multisample.multisample, 0};
+    case GL_SAMPLE_ALPHA_TO_COVERAGE:
+      return EnableSlot{&ctx.multisample.alphaToCoverage, 0};
+    case GL_SAMPLE_ALPHA_TO_ONE:
+      return EnableSlot{&ctx.multisample.alphaToOne, 0};
+    case GL_SAMPLE_COVERAGE:
+      return EnableSlot{&ctx.multisample.sampleCoverage, 0};
     default:
       return std::nullopt;
   }

@@ -15,7 +15,7 @@ namespace {
 
 QueryResult findValue(Context& ctx, GLenum pname) {
   for (auto group : {queryCurrent, queryLighting, queryRaster, queryFragment, queryClient,
-                     queryLimits, queryPixels}) {
+                     queryLimits, queryPixels, queryBuffers, queryMultisample}) {
     if (QueryResult r = group(ctx, pname)) return r;
   }
   // Every enable is also a boolean state variable.

@@ -14,7 +14,12 @@ constexpr const char kRenderer[] = "softgl software rasterizer";
 // features (3D textures, buffer objects, ...) are not implemented yet, and a
 // program that trusts the version would call them. Raise it with them.
 constexpr const char kVersion[] = "1.1 softgl 0.1.0";
-constexpr const char kExtensions[] = "";  // none offered yet
+// Only extensions whose every command and token works on main, in the
+// alphabetical order of their names; add one when its feature lands.
+constexpr const char kExtensions[] =
+    "GL_ARB_multisample GL_ARB_occlusion_query GL_ARB_transpose_matrix "
+    "GL_ARB_vertex_buffer_object GL_EXT_draw_range_elements GL_EXT_multi_draw_arrays "
+    "GL_EXT_rescale_normal";
 
 const GLubyte* bytes(const char* s) {
   return reinterpret_cast<const GLubyte*>(s);

@@ -73,6 +73,8 @@ QueryResult queryFragment(Context& ctx, GLenum pname);  // per-fragment, framebu
 QueryResult queryClient(Context& ctx, GLenum pname);    // arrays, pixel store, lists
 QueryResult queryLimits(Context& ctx, GLenum pname);    // implementation and framebuffer limits
 QueryResult queryPixels(Context& ctx, GLenum pname);    // pixel transfer, maps, zoom, raster pos
+QueryResult queryBuffers(Context& ctx, GLenum pname);   // buffer object bindings
+QueryResult queryMultisample(Context& ctx, GLenum pname);  // multisample, compressed formats
 
 // GL 1.5 §6.1.2 conversions, shared with glGetLight/glGetMaterial.
 GLint toInteger(QueryKind kind, double v);

@@ -34,6 +34,11 @@ void drawArrays(Context& ctx, GLenum mode, GLint first, GLsizei count);
 void drawElements(Context& ctx, GLenum mode, GLsizei count, GLenum type, const void* indices);
 void drawRangeElements(Context& ctx, GLenum mode, GLuint start, GLuint end, GLsizei count,
                        GLenum type, const void* indices);
+// GL 1.4 §2.8: one draw per i < primcount, after checking every count.
+void multiDrawArrays(Context& ctx, GLenum mode, const GLint* first, const GLsizei* count,
+                     GLsizei primcount);
+void multiDrawElements(Context& ctx, GLenum mode, const GLsizei* count, GLenum type,
+                       const void* const* indices, GLsizei primcount);
 
 // The same draws compiled into the list under construction: the enabled
 // arrays are read now (GL 1.5 §5.4), and errors are raised when the list
@@ -43,5 +48,9 @@ void recordDrawArrays(Context& ctx, GLenum mode, GLint first, GLsizei count);
 void recordDrawElements(Context& ctx, GLenum mode, GLsizei count, GLenum type, const void* indices);
 void recordDrawRangeElements(Context& ctx, GLenum mode, GLuint start, GLuint end, GLsizei count,
                              GLenum type, const void* indices);
+void recordMultiDrawArrays(Context& ctx, GLenum mode, const GLint* first, const GLsizei* count,
+                           GLsizei primcount);
+void recordMultiDrawElements(Context& ctx, GLenum mode, const GLsizei* count, GLenum type,
+                             const void* const* indices, GLsizei primcount);
 
 }  // namespace softgl::state

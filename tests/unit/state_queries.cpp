@@ -204,7 +204,11 @@ TEST(StateQueries, Strings) {
                "softgl software rasterizer");
   const std::string version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
   EXPECT_EQ(version.rfind("1.1 softgl ", 0), 0u);
-  EXPECT_STREQ(reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS)), "");
+  // Only what works: the imaging subset and texture compression are not offered.
+  const std::string ext = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
+  EXPECT_NE(ext.find("GL_ARB_vertex_buffer_object"), std::string::npos);
+  EXPECT_EQ(ext.find("GL_ARB_imaging"), std::string::npos);
+  EXPECT_EQ(ext.find("GL_ARB_texture_compression"), std::string::npos);
   EXPECT_EQ(glGetString(GL_LINE_WIDTH), nullptr);
   EXPECT_EQ(error(), GLenum(GL_INVALID_ENUM));
 }

@@ -7,6 +7,15 @@ add_test(NAME check_exports
           ${CMAKE_BINARY_DIR}/lib ${CMAKE_SOURCE_DIR}/include/GL/osmesa.h)
 set_tests_properties(check_exports PROPERTIES LABELS "dropin;exports")
 
+# Every GL 1.0-1.5 command (from gl.xml) exported by libOSMesa.so.8 and
+# libGL.so.1 and reachable through the GetProcAddress functions; the known
+# gaps are listed, with their owners, in gl15_missing.txt.
+add_test(NAME check_gl15_commands
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_gl15_commands.py
+          ${CMAKE_BINARY_DIR}/lib ${CMAKE_SOURCE_DIR}/src/api/gl15_commands.txt
+          ${CMAKE_CURRENT_SOURCE_DIR}/gl15_missing.txt)
+set_tests_properties(check_gl15_commands PROPERTIES LABELS "dropin;exports")
+
 # Install into a scratch prefix and build a consumer with find_package and pkg-config.
 add_test(NAME install_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}

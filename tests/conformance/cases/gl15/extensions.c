@@ -1,0 +1,32 @@
+/* The GL 1.2-1.5 extensions softgl advertises are advertised by Mesa too, and their entry points
+ * resolve through OSMesaGetProcAddress; GL_ARB_imaging is not required (and softgl does not list
+ * it), so it is not logged. */
+#define GL_GLEXT_PROTOTYPES
+#include <string.h>
+
+#include "case.h"
+
+static int has(const char* name) {
+  const char* all = (const char*)glGetString(GL_EXTENSIONS);
+  size_t n = strlen(name);
+  for (const char* p = all; p && (p = strstr(p, name)) != NULL; p += n)
+    if ((p == all || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0')) return 1;
+  return 0;
+}
+
+int main(int argc, char** argv) {
+  case_init(argc, argv, 8, 8);
+  static const char* const ext[] = {"GL_ARB_multisample",         "GL_ARB_occlusion_query",
+                                    "GL_ARB_transpose_matrix",    "GL_ARB_vertex_buffer_object",
+                                    "GL_EXT_draw_range_elements", "GL_EXT_multi_draw_arrays",
+                                    "GL_EXT_rescale_normal"};
+  for (unsigned i = 0; i < sizeof ext / sizeof ext[0]; ++i) log_int(ext[i], has(ext[i]));
+  static const char* const procs[] = {
+      "glBindBufferARB",           "glBufferDataARB",           "glMapBufferARB",
+      "glGetBufferPointervARB",    "glGenQueriesARB",           "glGetQueryObjectuivARB",
+      "glLoadTransposeMatrixfARB", "glMultTransposeMatrixdARB", "glSampleCoverageARB",
+      "glDrawRangeElementsEXT",    "glMultiDrawArraysEXT",      "glMultiDrawElementsEXT"};
+  for (unsigned i = 0; i < sizeof procs / sizeof procs[0]; ++i)
+    log_int(procs[i], OSMesaGetProcAddress(procs[i]) != NULL);
+  return case_finish();
+}

@@ -44,29 +44,29 @@ GLAPI void GLAPIENTRY glMultMatrixd(const GLdouble* m) {
   api::listed<state::multMatrix>(copyMatrix(m));
 }
 GLAPI void GLAPIENTRY glLoadTransposeMatrixf(const GLfloat* m) {
-  api::listed<state::loadTransposeMatrix>(copyMatrix(m));
+  if (m) api::listed<state::loadTransposeMatrix>(copyMatrix(m));  // null is ignored, never read
 }
 GLAPI void GLAPIENTRY glLoadTransposeMatrixd(const GLdouble* m) {
-  api::listed<state::loadTransposeMatrix>(copyMatrix(m));
+  if (m) api::listed<state::loadTransposeMatrix>(copyMatrix(m));  // null is ignored, never read
 }
 GLAPI void GLAPIENTRY glMultTransposeMatrixf(const GLfloat* m) {
-  api::listed<state::multTransposeMatrix>(copyMatrix(m));
+  if (m) api::listed<state::multTransposeMatrix>(copyMatrix(m));  // null is ignored, never read
 }
 GLAPI void GLAPIENTRY glMultTransposeMatrixd(const GLdouble* m) {
-  api::listed<state::multTransposeMatrix>(copyMatrix(m));
+  if (m) api::listed<state::multTransposeMatrix>(copyMatrix(m));  // null is ignored, never read
 }
 // ARB_transpose_matrix names of the four above.
 GLAPI void GLAPIENTRY glLoadTransposeMatrixfARB(const GLfloat* m) {
-  api::listed<state::loadTransposeMatrix>(copyMatrix(m));
+  if (m) api::listed<state::loadTransposeMatrix>(copyMatrix(m));  // null is ignored, never read
 }
 GLAPI void GLAPIENTRY glLoadTransposeMatrixdARB(const GLdouble* m) {
-  api::listed<state::loadTransposeMatrix>(copyMatrix(m));
+  if (m) api::listed<state::loadTransposeMatrix>(copyMatrix(m));  // null is ignored, never read
 }
 GLAPI void GLAPIENTRY glMultTransposeMatrixfARB(const GLfloat* m) {
-  api::listed<state::multTransposeMatrix>(copyMatrix(m));
+  if (m) api::listed<state::multTransposeMatrix>(copyMatrix(m));  // null is ignored, never read
 }
 GLAPI void GLAPIENTRY glMultTransposeMatrixdARB(const GLdouble* m) {
-  api::listed<state::multTransposeMatrix>(copyMatrix(m));
+  if (m) api::listed<state::multTransposeMatrix>(copyMatrix(m));  // null is ignored, never read
 }
 GLAPI void GLAPIENTRY glPushMatrix(void) {
   api::listed<state::pushMatrix>();

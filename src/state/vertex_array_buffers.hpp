@@ -6,7 +6,12 @@
 // we chose to make a draw whose elements (or indices) reach past the end of
 // a store an error, GL_INVALID_OPERATION, with nothing drawn (the
 // specification leaves the result undefined), and a draw that sources a
-// mapped buffer is GL_INVALID_OPERATION as §2.9.3 requires.
+// mapped buffer is GL_INVALID_OPERATION.
+//
+// GL_CLIENT_VERTEX_ARRAY_BIT (tables 6.7-6.8) covers the per-array bindings
+// (ArrayPointer::buffer, inside ArrayState) and also BufferObjectState's
+// arrayBuffer and elementArrayBuffer: glPushClientAttrib must save those two
+// beside ArrayState.
 #include <cstddef>
 #include <cstdint>
 

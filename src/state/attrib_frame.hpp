@@ -9,6 +9,7 @@
 #include "state/fragment_ops_state.hpp"
 #include "state/pixel_state.hpp"
 #include "state/evaluator_state.hpp"
+#include "state/multisample_state.hpp"
 #include "state/state_groups.hpp"
 #include "state/texture_env_state.hpp"
 #include "state/texture_objects.hpp"
@@ -63,6 +64,7 @@ struct AttribFrame {
   std::array<std::array<TexParams, kTexTargetCount>, kMaxTextureUnits> textureParams{};
   // GL_ENABLE_BIT and GL_TEXTURE_BIT: each unit's target enables.
   std::array<std::array<bool, kTexTargetCount>, kMaxTextureUnits> textureEnabled{};
+  MultisampleState multisample;  // GL_MULTISAMPLE_BIT (its enables and coverage)
   EvalAttribs eval;                           // GL_EVAL_BIT (map enables in `enables` too)
 };
 

@@ -89,6 +89,7 @@ void pushAttrib(Context& ctx, GLbitfield mask) {
   }
   if (mask & (GL_FOG_BIT | GL_COLOR_BUFFER_BIT | GL_POINT_BIT)) f.fragmentOps = ctx.fragmentOps;
   if (mask & GL_EVAL_BIT) f.eval = ctx.evaluators.attribs;
+  if (mask & GL_MULTISAMPLE_BIT) f.multisample = ctx.multisample;
 }
 
 void popAttrib(Context& ctx) {
@@ -160,6 +161,7 @@ void popAttrib(Context& ctx) {
   }
   if (mask & GL_POINT_BIT) ops.pointParams = f.fragmentOps.pointParams;
   if (mask & (GL_PIXEL_MODE_BIT | GL_COLOR_BUFFER_BIT)) syncReadBuffer(ctx);
+  if (mask & GL_MULTISAMPLE_BIT) ctx.multisample = f.multisample;
   ctx.attribStack.pop_back();
   ctx.dirty |= kDirtyAll & ~static_cast<uint32_t>(kDirtyFramebuffer);
 }

@@ -65,6 +65,10 @@ constexpr GLenum kCapabilities[] = {
     GL_MAP2_TEXTURE_COORD_4,
     GL_MAP2_VERTEX_3,
     GL_MAP2_VERTEX_4,
+    GL_MULTISAMPLE,
+    GL_SAMPLE_ALPHA_TO_COVERAGE,
+    GL_SAMPLE_ALPHA_TO_ONE,
+    GL_SAMPLE_COVERAGE,
 };
 static_assert(kMaxLights == 8 && kMaxClipPlanes == 6, "kCapabilities lists each light and plane");
 static_assert(kEvalTargets == 9, "kCapabilities lists each map");
@@ -149,6 +153,16 @@ std::optional<EnableSlot> enableSlot(Context& ctx, GLenum cap) {
       return EnableSlot{&ctx.line.smooth, kDirtyPrimitive};
     case GL_POLYGON_SMOOTH:
       return EnableSlot{&ctx.polygon.smooth, kDirtyPrimitive};
+    // Multisample enables: no stage reads them while GL_SAMPLE_BUFFERS is 0
+    // (state/multisample_state.hpp), so nothing becomes dirty.
+    case GL_MULTISAMPLE:
+      return EnableSlot{&ctx.multisample.multisample, 0};
+    case GL_SAMPLE_ALPHA_TO_COVERAGE:
+      return EnableSlot{&ctx.multisample.alphaToCoverage, 0};
+    case GL_SAMPLE_ALPHA_TO_ONE:
+      return EnableSlot{&ctx.multisample.alphaToOne, 0};
+    case GL_SAMPLE_COVERAGE:
+      return EnableSlot{&ctx.multisample.sampleCoverage, 0};
     default:
       return std::nullopt;
   }

@@ -77,6 +77,8 @@ QueryResult queryPixels(Context& ctx, GLenum pname);    // pixel transfer, maps,
 QueryResult queryFragmentOps(Context& ctx, GLenum pname);
 QueryResult queryTexture(Context& ctx, GLenum pname);   // texture bindings and limits
 QueryResult queryModes(Context& ctx, GLenum pname);  // select, feedback, eval grids, attrib stacks
+QueryResult queryBuffers(Context& ctx, GLenum pname);   // buffer object bindings
+QueryResult queryMultisample(Context& ctx, GLenum pname);  // multisample, compressed formats
 
 // GL 1.5 §6.1.2 conversions, shared with glGetLight/glGetMaterial.
 GLint toInteger(QueryKind kind, double v);

@@ -44,6 +44,13 @@ add_library(softgl_impl STATIC ${SOFTGL_IMPL_SOURCES})
 target_include_directories(softgl_impl PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/include)
 target_compile_options(softgl_impl PRIVATE ${SOFTGL_WARNINGS})
 target_link_libraries(softgl_impl PUBLIC glm::glm Threads::Threads ${CMAKE_DL_LIBS})
+# GLX draws through Xlib (XPutImage, MIT-SHM from libXext). Both load without
+# an X server, so OSMesa programs keep working where there is no display.
+find_package(X11 REQUIRED)
+if(NOT TARGET X11::Xext)
+  message(FATAL_ERROR "libXext (libxext-dev) is needed for MIT-SHM")
+endif()
+target_link_libraries(softgl_impl PUBLIC X11::X11 X11::Xext)
 
 # --- libsoftgl.so.0: the one implementation ----------------------------------
 file(WRITE ${CMAKE_BINARY_DIR}/softgl_empty.c "/* libsoftgl.so.0 is made of softgl_impl */\n")

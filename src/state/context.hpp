@@ -94,6 +94,10 @@ class Context {
   // The drawable, set by the platform layer at MakeCurrent. May be null.
   raster::Framebuffer* framebuffer = nullptr;
   bool viewportInitialized = false;  // first MakeCurrent sets viewport/scissor
+  // glFlush/glFinish hand finished drawing to the platform layer (GLX shows a
+  // single-buffered drawable then). Set by the platform; null: nothing to do.
+  void (*onFlush)(Context& ctx, void* owner) = nullptr;
+  void* flushOwner = nullptr;
   uint32_t dirty = kDirtyAll;
   pipeline::VertexPlan vertexPlan;  // valid after validate()
   raster::PrimitivePlan primitivePlan;

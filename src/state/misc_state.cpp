@@ -39,12 +39,14 @@ void hint(Context& ctx, GLenum target, GLenum mode) {
 
 // Every command is carried out before it returns: glEnd and glClear write
 // the framebuffer (the OSMesa user's memory) synchronously, so there is
-// nothing queued to submit or wait for. Only the Begin/End error applies.
+// nothing queued to submit or wait for; the platform may still present.
 void flush(Context& ctx) {
-  rejectInsideBeginEnd(ctx);
+  if (rejectInsideBeginEnd(ctx)) return;
+  if (ctx.onFlush) ctx.onFlush(ctx, ctx.flushOwner);
 }
 void finish(Context& ctx) {
-  rejectInsideBeginEnd(ctx);
+  if (rejectInsideBeginEnd(ctx)) return;
+  if (ctx.onFlush) ctx.onFlush(ctx, ctx.flushOwner);
 }
 
 }  // namespace softgl::state

@@ -1,0 +1,182 @@
+// The calling thread's current GLX context and drawables: glXMakeCurrent,
+// glXMakeContextCurrent, glXGetCurrent*, and what presents a drawable:
+// glXSwapBuffers, glFlush/glFinish on single-buffered drawables, glXWaitGL.
+#include "platform/glx_objects.hpp"
+
+namespace softgl::platform::glx {
+namespace {
+
+struct Current {
+  GLXContext context = nullptr;
+  Display* display = nullptr;
+  GLXDrawable draw = None, read = None;
+};
+thread_local Current tCurrent;
+
+// Single-buffered drawables show what was drawn when GL is flushed.
+void presentOnFlush(state::Context&, void* owner) {
+  auto* ctx = static_cast<GLXContext>(owner);
+  std::lock_guard lock(glxMutex());
+  if (ctx->draw && !ctx->draw->config->doubleBuffer) present(*ctx->draw);
+}
+
+void release(GlxDrawable* d) {
+  if (!d) return;
+  if (--d->currentCount == 0 && d->destroyRequested) destroyDrawable(*d);
+}
+
+// Unbinds the calling thread's context (flushing it, as GLX says), freeing
+// whatever was destroyed while it was current.
+void releaseCurrent() {
+  GLXContext old = tCurrent.context;
+  if (!old) return;
+  if (old->draw && !old->draw->config->doubleBuffer) present(*old->draw);
+  old->current = false;
+  old->gl.onFlush = nullptr;
+  GlxDrawable* draw = old->draw;
+  GlxDrawable* read = old->read;
+  old->draw = old->read = nullptr;
+  if (draw) softgl::state::bindFramebuffer(old->gl, nullptr);
+  release(draw);
+  if (read != draw) release(read);
+  tCurrent = Current{};
+  softgl::state::setCurrentContext(nullptr);
+  if (old->destroyRequested) deleteContext(old);
+}
+
+// The drawable for a GLX drawable XID; a plain X window gets one made with
+// the context's configuration. Null after reporting the error.
+GlxDrawable* drawableFor(DisplayInfo& info, GLXDrawable id, GLXContext ctx, int op) {
+  if (GlxDrawable* d = findDrawable(info, id)) {
+    if (d->config->screen != ctx->config.screen) {
+      coreError(info, BadMatch, op, id);
+      return nullptr;
+    }
+    return d;
+  }
+  XWindowAttributes attrs{};
+  const bool isWindow =
+      withErrorsTrapped(info.dpy, [&] { return XGetWindowAttributes(info.dpy, id, &attrs) != 0; });
+  if (!isWindow) {
+    glxError(info, GLXBadDrawable, op, id);
+    return nullptr;
+  }
+  const __GLXFBConfigRec* config = nullptr;
+  for (const auto& c : info.configs)
+    if (c->id == ctx->config.id) config = c.get();
+  if (!config || XVisualIDFromVisual(attrs.visual) != config->visualId) {
+    coreError(info, BadMatch, op, id);  // the window's visual is not the context's
+    return nullptr;
+  }
+  auto d = std::make_unique<GlxDrawable>();
+  d->kind = GlxDrawable::Kind::Window;
+  d->id = d->target = id;
+  d->config = config;
+  d->display = &info;
+  GlxDrawable* raw = d.get();
+  info.drawables.emplace(id, std::move(d));
+  return raw;
+}
+
+Bool makeCurrent(Display* dpy, GLXDrawable drawId, GLXDrawable readId, GLXContext ctx, int op) {
+  std::lock_guard lock(glxMutex());
+  DisplayInfo* info = displayInfo(dpy);
+  if (!info) return False;
+  if (!ctx) {
+    if (drawId != None || readId != None) {
+      coreError(*info, BadMatch, op, drawId != None ? drawId : readId);
+      return False;
+    }
+    releaseCurrent();
+    return True;
+  }
+  if (!isLiveContext(ctx) || ctx->destroyRequested) {
+    glxError(*info, GLXBadContext, op, 0);
+    return False;
+  }
+  if (drawId == None || readId == None) {
+    coreError(*info, BadMatch, op, 0);
+    return False;
+  }
+  if (ctx->current && ctx != tCurrent.context) {
+    coreError(*info, BadAccess, op, 0);  // current on another thread
+    return False;
+  }
+  GlxDrawable* draw = drawableFor(*info, drawId, ctx, op);
+  if (!draw) return False;
+  GlxDrawable* read = readId == drawId ? draw : drawableFor(*info, readId, ctx, op);
+  if (!read) return False;
+  if (read != draw) {
+    // The GL state reads and draws one framebuffer: a separate read
+    // drawable is not implemented, and is refused rather than ignored.
+    coreError(*info, BadMatch, op, readId);
+    return False;
+  }
+  if (draw->destroyRequested) {
+    glxError(*info, GLXBadDrawable, op, drawId);
+    return False;
+  }
+  followWindowSize(*draw);
+  if (!draw->image && draw->kind != GlxDrawable::Kind::Pbuffer) {
+    coreError(*info, BadAlloc, op, drawId);
+    return False;
+  }
+  ++draw->currentCount;  // before releasing: the old binding may be the same drawable
+  releaseCurrent();
+  ctx->current = true;
+  ctx->draw = ctx->read = draw;
+  ctx->gl.onFlush = presentOnFlush;
+  ctx->gl.flushOwner = ctx;
+  tCurrent = {ctx, dpy, drawId, readId};
+  softgl::state::setCurrentContext(&ctx->gl);
+  softgl::state::bindFramebuffer(ctx->gl, &draw->framebuffer);
+  return True;
+}
+
+}  // namespace
+
+GLXContext currentContext() {
+  return tCurrent.context;
+}
+
+}  // namespace softgl::platform::glx
+
+using namespace softgl::platform::glx;
+
+extern "C" {
+
+GLAPI Bool GLAPIENTRY glXMakeCurrent(Display* dpy, GLXDrawable drawable, GLXContext ctx) {
+  return makeCurrent(dpy, drawable, drawable, ctx, X_GLXMakeCurrent);
+}
+
+GLAPI Bool GLAPIENTRY glXMakeContextCurrent(Display* dpy, GLXDrawable draw, GLXDrawable read,
+                                            GLXContext ctx) {
+  return makeCurrent(dpy, draw, read, ctx, X_GLXMakeContextCurrent);
+}
+
+GLAPI GLXContext GLAPIENTRY glXGetCurrentContext(void) {
+  return tCurrent.context;
+}
+GLAPI GLXDrawable GLAPIENTRY glXGetCurrentDrawable(void) {
+  return tCurrent.draw;
+}
+GLAPI GLXDrawable GLAPIENTRY glXGetCurrentReadDrawable(void) {
+  return tCurrent.read;
+}
+GLAPI Display* GLAPIENTRY glXGetCurrentDisplay(void) {
+  return tCurrent.display;
+}
+
+GLAPI void GLAPIENTRY glXWaitGL(void) {
+  // GL has finished when its calls return; a single-buffered drawable is
+  // shown so that X drawing after this call lands on top of it.
+  std::lock_guard lock(glxMutex());
+  GLXContext ctx = tCurrent.context;
+  if (ctx && ctx->draw && !ctx->draw->config->doubleBuffer) present(*ctx->draw);
+}
+
+GLAPI void GLAPIENTRY glXWaitX(void) {
+  if (tCurrent.display) XSync(tCurrent.display, False);
+}
+
+}  // extern "C"

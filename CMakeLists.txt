@@ -79,6 +79,8 @@ softgl_filter(OSMesa 8 gl OSMesa)
 softgl_filter(GL 1 gl)
 # glvnd's name for the GL API without GLX: Debian's libGLU.so.1 links it.
 softgl_filter(OpenGL 0 gl)
+# glvnd's name for GLX alone: GLFW 3.3 dlopens libGLX.so.0 before libGL.so.1.
+softgl_filter(GLX 0 glX)
 
 # --- libGLU.so.1: GLU on top of the public GL API ------------------------------
 file(GLOB SOFTGL_GLU_SOURCES CONFIGURE_DEPENDS src/glu/*.cpp)

@@ -6,7 +6,7 @@
 include_guard(GLOBAL)
 
 set(SOFTGL_DEMO_HARNESS ${CMAKE_CURRENT_LIST_DIR}/demo_harness.cpp
-    ${CMAKE_CURRENT_LIST_DIR}/png_writer.cpp)
+    ${CMAKE_CURRENT_LIST_DIR}/png_writer.cpp ${CMAKE_CURRENT_LIST_DIR}/gear_geometry.cpp)
 
 add_library(softgl_demo_harness STATIC ${SOFTGL_DEMO_HARNESS})
 target_include_directories(softgl_demo_harness PUBLIC ${CMAKE_SOURCE_DIR}/include)

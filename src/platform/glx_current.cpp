@@ -48,7 +48,12 @@ void releaseCurrent() {
 // the context's configuration. Null after reporting the error.
 GlxDrawable* drawableFor(DisplayInfo& info, GLXDrawable id, GLXContext ctx, int op) {
   if (GlxDrawable* d = findDrawable(info, id)) {
-    if (d->config->screen != ctx->config.screen) {
+    // GLX: the drawable must have the buffers the context was made for.
+    const __GLXFBConfigRec& a = *d->config;
+    const __GLXFBConfigRec& b = ctx->config;
+    if (a.screen != b.screen || a.format != b.format || a.doubleBuffer != b.doubleBuffer ||
+        a.depthBits != b.depthBits || a.stencilBits != b.stencilBits ||
+        a.accumBits != b.accumBits) {
       coreError(info, BadMatch, op, id);
       return nullptr;
     }

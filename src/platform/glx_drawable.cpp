@@ -77,6 +77,9 @@ bool resizeDrawable(GlxDrawable& d, int width, int height) {
   const raster::ColorBuffer old = fb.color;
   Display* dpy = d.display->dpy;
   raster::ColorBuffer& c = fb.color;
+  fb.depth.bits = d.config->depthBits;
+  fb.stencil.bits = d.config->stencilBits;
+  fb.accum.bits = d.config->accumBits;
   c.format = d.config->format;
   c.yUp = false;  // X images are stored top row first
   c.width = width;

@@ -29,13 +29,20 @@ if(SOFTGL_MESA_LIBGL AND EXISTS /usr/include/GL/gl.h)
                         PNG::PNG)
 endif()
 
-# softgl_glfw_demo(<name> <source>... [LIBS lib...])
+# The terrain (texturing, fog) and the reflection (blending, stencil) call
+# entry points softgl does not export yet (issues 4 and 5): until they land
+# only their -mesa twins are built. Turn this on once they link.
+option(SOFTGL_GLFW_PENDING_DEMOS "Build the GLFW demos that need texturing/fog/blending" OFF)
+
+# softgl_glfw_demo(<name> <source>... [PENDING] [LIBS lib...])
 function(softgl_glfw_demo name)
-  cmake_parse_arguments(DEMO "" "" "LIBS" ${ARGN})
-  add_executable(${name} ${DEMO_UNPARSED_ARGUMENTS})
-  target_compile_options(${name} PRIVATE ${SOFTGL_WARNINGS})
-  target_link_libraries(${name} PRIVATE softgl_glfw_harness ${DEMO_LIBS})
-  set_target_properties(${name} PROPERTIES BUILD_RPATH ${CMAKE_BINARY_DIR}/lib)
+  cmake_parse_arguments(DEMO "PENDING" "" "LIBS" ${ARGN})
+  if(NOT DEMO_PENDING OR SOFTGL_GLFW_PENDING_DEMOS)
+    add_executable(${name} ${DEMO_UNPARSED_ARGUMENTS})
+    target_compile_options(${name} PRIVATE ${SOFTGL_WARNINGS})
+    target_link_libraries(${name} PRIVATE softgl_glfw_harness ${DEMO_LIBS})
+    set_target_properties(${name} PROPERTIES BUILD_RPATH ${CMAKE_BINARY_DIR}/lib)
+  endif()
   if(TARGET softgl_glfw_harness_mesa)
     add_executable(${name}-mesa ${DEMO_UNPARSED_ARGUMENTS})
     target_compile_options(${name}-mesa PRIVATE ${SOFTGL_WARNINGS})
@@ -45,8 +52,8 @@ endfunction()
 
 softgl_glfw_demo(softgl-glfw-gears ${CMAKE_CURRENT_LIST_DIR}/glfw/gears_glfw.cpp)
 softgl_glfw_demo(softgl-glfw-lights ${CMAKE_CURRENT_LIST_DIR}/glfw/lit_scene.cpp)
-softgl_glfw_demo(softgl-glfw-terrain ${CMAKE_CURRENT_LIST_DIR}/glfw/terrain.cpp)
-softgl_glfw_demo(softgl-glfw-reflection ${CMAKE_CURRENT_LIST_DIR}/glfw/reflection.cpp)
+softgl_glfw_demo(softgl-glfw-terrain ${CMAKE_CURRENT_LIST_DIR}/glfw/terrain.cpp PENDING)
+softgl_glfw_demo(softgl-glfw-reflection ${CMAKE_CURRENT_LIST_DIR}/glfw/reflection.cpp PENDING)
 find_package(tinyobjloader CONFIG QUIET)
 if(tinyobjloader_FOUND)
   softgl_glfw_demo(softgl-glfw-objviewer ${CMAKE_CURRENT_LIST_DIR}/glfw/obj_viewer.cpp

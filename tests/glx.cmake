@@ -27,14 +27,8 @@ foreach(demo gears lights terrain reflection objviewer)
                      $<TARGET_FILE:softgl-glfw-${demo}> 30 320x240 ${SOFTGL_GLX_OUT})
   endif()
 endforeach()
-# The terrain needs texturing and fog, the reflection blending: both give
-# GL_INVALID_ENUM on glEnable until those features land (issues 4 and 5).
-# Enable these two tests when they do.
-foreach(demo terrain reflection)
-  if(TEST glx.demo.${demo})
-    set_property(TEST glx.demo.${demo} PROPERTY DISABLED TRUE)
-  endif()
-endforeach()
+# glx.demo.terrain and glx.demo.reflection exist once their softgl builds do
+# (SOFTGL_GLFW_PENDING_DEMOS, demos/glfw.cmake).
 
 find_program(SOFTGL_GLXGEARS glxgears)
 if(SOFTGL_GLXGEARS)
@@ -44,7 +38,9 @@ if(SOFTGL_GLXGEARS)
                    ${SOFTGL_GLXGEARS})
 endif()
 foreach(sample teapots planet)
-  if(TARGET softgl-glut-${sample}-mesa)
+  # Registered with the softgl build of the samples (see demos/glut.cmake):
+  # freeglut needs glPushClientAttrib first.
+  if(TARGET softgl-glut-${sample} AND TARGET softgl-glut-${sample}-mesa)
     add_test(NAME glx.glut.${sample}
              COMMAND ${SOFTGL_GLX_TESTS}/with_xvfb.sh ${SOFTGL_GLX_TESTS}/legacy_program_runs.sh
                      ${CMAKE_BINARY_DIR}/lib ${sample} ${SOFTGL_GLX_OUT}/glut-${sample}.png 50

@@ -188,10 +188,11 @@ TEST_F(Glx, DrawSwapAndSee) {
   EXPECT_EQ(viewport[2], 64);
   EXPECT_EQ(viewport[3], 48);
   GLint bits = 0;
-  glGetIntegerv(GL_DEPTH_BITS, &bits);  // the visual's configuration: depth 24, stencil 8
+  // The chosen visual's buffers: the largest depth, the smallest stencil (none was asked).
+  glGetIntegerv(GL_DEPTH_BITS, &bits);
   EXPECT_EQ(bits, 24);
   glGetIntegerv(GL_STENCIL_BITS, &bits);
-  EXPECT_EQ(bits, 8);
+  EXPECT_EQ(bits, 0);
   glGetIntegerv(GL_DOUBLEBUFFER, &bits);
   EXPECT_EQ(bits, GL_TRUE);
   glClearColor(1.0f, 0.0f, 0.0f, 1.0f);

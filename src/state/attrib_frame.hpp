@@ -41,6 +41,11 @@ struct AttribFrame {
   GLuint listBase = 0;                        // GL_LIST_BIT
   int activeTexture = 0;                      // GL_TEXTURE_BIT
   EvalAttribs eval;                           // GL_EVAL_BIT (map enables in `enables` too)
+
+  // GL_TEXTURE_BIT: every unit's environment and texgen; GL_ENABLE_BIT: the
+  // texgen enables of every unit.
+  TextureEnvState textureEnv;
+  std::array<std::array<bool, 4>, kMaxTextureUnits> texGenEnabled{};
 };
 
 struct ClientAttribFrame {

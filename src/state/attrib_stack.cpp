@@ -66,10 +66,14 @@ constexpr AttribGroup kAttribGroups[] = {
        // enableSlot only hands out the flag's address; nothing is written here.
        Context& mc = const_cast<Context&>(c);
        for (GLenum cap : enableCapabilities()) f.enables.push_back(*enableSlot(mc, cap)->flag);
+       for (std::size_t u = 0; u < f.texGenEnabled.size(); ++u)
+         f.texGenEnabled[u] = c.texture.env.gen[u].enabled;
      },
      [](Context& c, const AttribFrame& f) {
        std::size_t i = 0;
        for (GLenum cap : enableCapabilities()) *enableSlot(c, cap)->flag = f.enables[i++];
+       for (std::size_t u = 0; u < f.texGenEnabled.size(); ++u)
+         c.texture.env.gen[u].enabled = f.texGenEnabled[u];
      }},
     {GL_COLOR_BUFFER_BIT, [](const Context& c, AttribFrame& f) { f.colorBuffer = c.colorBuffer; },
      [](Context& c, const AttribFrame& f) {
@@ -84,8 +88,14 @@ constexpr AttribGroup kAttribGroups[] = {
     {GL_LIST_BIT, [](const Context& c, AttribFrame& f) { f.listBase = c.lists.base; },
      [](Context& c, const AttribFrame& f) { c.lists.base = f.listBase; }},
     {GL_TEXTURE_BIT,
-     [](const Context& c, AttribFrame& f) { f.activeTexture = c.transform.activeTexture; },
-     [](Context& c, const AttribFrame& f) { c.transform.activeTexture = f.activeTexture; }},
+     [](const Context& c, AttribFrame& f) {
+       f.activeTexture = c.transform.activeTexture;
+       f.textureEnv = c.texture.env;
+     },
+     [](Context& c, const AttribFrame& f) {
+       c.transform.activeTexture = f.activeTexture;
+       c.texture.env = f.textureEnv;
+     }},
     {GL_SCISSOR_BIT, [](const Context& c, AttribFrame& f) { f.scissor = c.scissor; },
      [](Context& c, const AttribFrame& f) { c.scissor = f.scissor; }},
     // GL_MULTISAMPLE_BIT: our contexts have no multisample buffers and no

@@ -88,6 +88,7 @@ GLint renderMode(Context& ctx, GLenum mode) {
   }
   const GLint result = leaveMode(s);
   s.renderMode = mode;
+  ctx.dirty |= kDirtyTexture;  // feedback reads unit 0's coordinates (validate_texture_env.cpp)
   if (mode == GL_SELECT) s.hit.reset();
   return result;
 }

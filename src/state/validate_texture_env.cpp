@@ -132,13 +132,19 @@ void buildTextureEnvPlans(Context& ctx, pipeline::VertexPlan& vp, raster::Fragme
   const uint8_t live = fp.texture.liveUnits;
   pipeline::TexCoordPlan& tc = vp.texcoord;
   tc = {};
-  tc.liveUnits = live;
+  // Feedback reports unit 0's coordinates after texgen and the texture matrix
+  // (GL 1.5 5.3) whether or not the unit textures: the vertex stage computes them.
+  const uint8_t coordUnits =
+      ctx.selectFeedback.renderMode == GL_FEEDBACK ? static_cast<uint8_t>(live | 1u) : live;
+  tc.liveUnits = coordUnits;
   bool first = true;
   for (int u = 0; u < kMaxTextureUnits; ++u) {
-    if (!(live & (1u << u))) continue;
+    if (!(coordUnits & (1u << u))) continue;
     const auto su = static_cast<size_t>(u);
-    fp.texture.units[su].env = envPlanOf(ctx.texture.env.units[su], u, live, first);
-    first = false;
+    if (live & (1u << u)) {
+      fp.texture.units[su].env = envPlanOf(ctx.texture.env.units[su], u, live, first);
+      first = false;
+    }
     pipeline::TexCoordUnitPlan& cp = tc.units[su] =
         coordPlanOf(ctx.texture.env.gen[su], ctx.transform.texture[su]);
     if (cp.genMask != 0xF) tc.recordUnits |= static_cast<uint8_t>(1u << u);

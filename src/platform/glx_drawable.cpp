@@ -108,6 +108,9 @@ bool resizeDrawable(GlxDrawable& d, int width, int height) {
     c.base = d.image->data;
     c.rowBytes = d.image->bytes_per_line;
   }
+  // The drawable has one store, the image a swap presents: GL_BACK renders into
+  // it too (front and back are the same memory until the back gets its own).
+  fb.back = d.config->doubleBuffer ? c : raster::ColorBuffer{};
   framebufferChanged(d);
   return true;
 }

@@ -4,6 +4,7 @@
 #include "raster/texture_stages.hpp"
 
 #include "raster/texture_env_stages.hpp"
+#include "raster/texture_sampling.hpp"
 
 namespace softgl::raster {
 
@@ -28,8 +29,9 @@ void appendTextureStages(FragmentChain& chain, const TexturePlan& plan) {
   if (save) chain.add(savePrimaryStage());
   for (int u = 0; u < kTextureUnits; ++u) {
     if (!(plan.liveUnits & (1u << u))) continue;
-    // The sampling stage (texcore's samplingStageFor) goes here, before the environment.
-    chain.add(envStageFor(plan.units[std::size_t(u)], u));
+    const TextureUnitPlan& unit = plan.units[std::size_t(u)];
+    chain.add(samplingStageFor(unit, u));
+    chain.add(envStageFor(unit, u));
   }
 }
 

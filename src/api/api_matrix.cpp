@@ -18,6 +18,13 @@ state::Matrix16 copyMatrix(const T* m) {
   return out;
 }
 
+// The matrix commands read 16 values; a null pointer (undefined in GL) is
+// ignored rather than read, so it never crashes.
+template <auto Op, typename T>
+void matrixCommand(const T* m) {
+  if (m) api::listed<Op>(copyMatrix(m));
+}
+
 }  // namespace
 
 extern "C" {
@@ -32,41 +39,41 @@ GLAPI void GLAPIENTRY glLoadIdentity(void) {
   api::listed<state::loadIdentity>();
 }
 GLAPI void GLAPIENTRY glLoadMatrixf(const GLfloat* m) {
-  api::listed<state::loadMatrix>(copyMatrix(m));
+  matrixCommand<state::loadMatrix>(m);
 }
 GLAPI void GLAPIENTRY glLoadMatrixd(const GLdouble* m) {
-  api::listed<state::loadMatrix>(copyMatrix(m));
+  matrixCommand<state::loadMatrix>(m);
 }
 GLAPI void GLAPIENTRY glMultMatrixf(const GLfloat* m) {
-  api::listed<state::multMatrix>(copyMatrix(m));
+  matrixCommand<state::multMatrix>(m);
 }
 GLAPI void GLAPIENTRY glMultMatrixd(const GLdouble* m) {
-  api::listed<state::multMatrix>(copyMatrix(m));
+  matrixCommand<state::multMatrix>(m);
 }
 GLAPI void GLAPIENTRY glLoadTransposeMatrixf(const GLfloat* m) {
-  if (m) api::listed<state::loadTransposeMatrix>(copyMatrix(m));  // null is ignored, never read
+  matrixCommand<state::loadTransposeMatrix>(m);
 }
 GLAPI void GLAPIENTRY glLoadTransposeMatrixd(const GLdouble* m) {
-  if (m) api::listed<state::loadTransposeMatrix>(copyMatrix(m));  // null is ignored, never read
+  matrixCommand<state::loadTransposeMatrix>(m);
 }
 GLAPI void GLAPIENTRY glMultTransposeMatrixf(const GLfloat* m) {
-  if (m) api::listed<state::multTransposeMatrix>(copyMatrix(m));  // null is ignored, never read
+  matrixCommand<state::multTransposeMatrix>(m);
 }
 GLAPI void GLAPIENTRY glMultTransposeMatrixd(const GLdouble* m) {
-  if (m) api::listed<state::multTransposeMatrix>(copyMatrix(m));  // null is ignored, never read
+  matrixCommand<state::multTransposeMatrix>(m);
 }
 // ARB_transpose_matrix names of the four above.
 GLAPI void GLAPIENTRY glLoadTransposeMatrixfARB(const GLfloat* m) {
-  if (m) api::listed<state::loadTransposeMatrix>(copyMatrix(m));  // null is ignored, never read
+  matrixCommand<state::loadTransposeMatrix>(m);
 }
 GLAPI void GLAPIENTRY glLoadTransposeMatrixdARB(const GLdouble* m) {
-  if (m) api::listed<state::loadTransposeMatrix>(copyMatrix(m));  // null is ignored, never read
+  matrixCommand<state::loadTransposeMatrix>(m);
 }
 GLAPI void GLAPIENTRY glMultTransposeMatrixfARB(const GLfloat* m) {
-  if (m) api::listed<state::multTransposeMatrix>(copyMatrix(m));  // null is ignored, never read
+  matrixCommand<state::multTransposeMatrix>(m);
 }
 GLAPI void GLAPIENTRY glMultTransposeMatrixdARB(const GLdouble* m) {
-  if (m) api::listed<state::multTransposeMatrix>(copyMatrix(m));  // null is ignored, never read
+  matrixCommand<state::multTransposeMatrix>(m);
 }
 GLAPI void GLAPIENTRY glPushMatrix(void) {
   api::listed<state::pushMatrix>();

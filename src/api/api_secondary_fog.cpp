@@ -1,6 +1,5 @@
 // glSecondaryColor3* and glFogCoord* (GL 1.4, GL 1.5 §2.7): current
 // attributes, legal between Begin and End and compiled into display lists.
-#include <type_traits>
 
 #include "api/dispatch.hpp"
 #include "state/int_conversion.hpp"
@@ -10,19 +9,13 @@ using namespace softgl;
 
 namespace {
 
+using state::normalizeComponent;  // colours and normals (table 2.6)
+
 // Secondary colours map integers like colours (table 2.6).
 template <typename T>
-float normalized(T v) {
-  if constexpr (std::is_floating_point_v<T>) {
-    return static_cast<float>(v);
-  } else {
-    return state::normalizeInt(v);
-  }
-}
-
-template <typename T>
 void secondary(T r, T g, T b) {
-  api::listed<state::secondaryColor>(normalized(r), normalized(g), normalized(b));
+  api::listed<state::secondaryColor>(normalizeComponent(r), normalizeComponent(g),
+                                     normalizeComponent(b));
 }
 
 }  // namespace

@@ -1,6 +1,5 @@
 // Vertex input entry points (GL 1.5 §2.6-2.10): glBegin/glEnd and the
 // current attributes, every component count and type.
-#include <type_traits>
 
 #include "api/dispatch.hpp"
 #include "state/int_conversion.hpp"
@@ -10,20 +9,12 @@ using namespace softgl;
 
 namespace {
 
+using state::normalizeComponent;  // colours and normals (table 2.6)
+
 // Positions and texture coordinates convert directly (§2.7).
 template <typename T>
 float direct(T v) {
   return static_cast<float>(v);
-}
-
-// Colours and normals map integers to [-1,1] or [0,1] (table 2.6).
-template <typename T>
-float normalized(T v) {
-  if constexpr (std::is_floating_point_v<T>) {
-    return static_cast<float>(v);
-  } else {
-    return state::normalizeInt(v);
-  }
 }
 
 template <typename T>
@@ -32,15 +23,17 @@ void vertex(T x, T y, T z, T w) {
 }
 template <typename T>
 void color(T r, T g, T b, T a) {
-  api::listed<state::color>(normalized(r), normalized(g), normalized(b), normalized(a));
+  api::listed<state::color>(normalizeComponent(r), normalizeComponent(g), normalizeComponent(b),
+                            normalizeComponent(a));
 }
 template <typename T>
 void color3(T r, T g, T b) {
-  api::listed<state::color>(normalized(r), normalized(g), normalized(b), 1.0f);
+  api::listed<state::color>(normalizeComponent(r), normalizeComponent(g), normalizeComponent(b),
+                            1.0f);
 }
 template <typename T>
 void normal(T x, T y, T z) {
-  api::listed<state::normal>(normalized(x), normalized(y), normalized(z));
+  api::listed<state::normal>(normalizeComponent(x), normalizeComponent(y), normalizeComponent(z));
 }
 template <typename T>
 void texCoord(T s, T t, T r, T q) {

@@ -22,9 +22,9 @@ struct Material {
 };
 
 struct VertexBatch {
-  std::vector<glm::vec4> position;                                // object coordinates
-  std::vector<glm::vec4> color;                                   // current colour at the vertex
-  std::vector<glm::vec3> normal;                                  // current normal at the vertex
+  std::vector<glm::vec4> position;        // object coordinates
+  std::vector<glm::vec4> color;           // current colour at the vertex
+  std::vector<glm::vec3> normal;          // current normal at the vertex
   std::vector<glm::vec3> secondaryColor;  // current secondary colour (GL 1.4) at the vertex
   std::vector<float> fogCoord;            // current fog coordinate (GL 1.4) at the vertex
   std::array<std::vector<glm::vec4>, kMaxTextureUnits> texcoord;  // texcoordUnits' only
@@ -35,7 +35,7 @@ struct VertexBatch {
   uint8_t texcoordUnits = 0;
   // glMaterial between Begin and End: materialIndex[i] selects the
   // front/back material pair in materials (index 0 = the plan's own).
-  std::vector<uint16_t> materialIndex;
+  std::vector<uint32_t> materialIndex;
   std::vector<std::array<Material, 2>> materials;
 
   std::size_t size() const { return position.size(); }

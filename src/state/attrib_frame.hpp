@@ -6,10 +6,10 @@
 #include <array>
 #include <vector>
 
-#include "state/fragment_ops_state.hpp"
-#include "state/pixel_state.hpp"
 #include "state/evaluator_state.hpp"
+#include "state/fragment_ops_state.hpp"
 #include "state/multisample_state.hpp"
+#include "state/pixel_state.hpp"
 #include "state/state_groups.hpp"
 #include "state/texture_env_state.hpp"
 #include "state/texture_objects.hpp"
@@ -65,13 +65,14 @@ struct AttribFrame {
   // GL_ENABLE_BIT and GL_TEXTURE_BIT: each unit's target enables.
   std::array<std::array<bool, kTexTargetCount>, kMaxTextureUnits> textureEnabled{};
   MultisampleState multisample;  // GL_MULTISAMPLE_BIT (its enables and coverage)
-  EvalAttribs eval;                           // GL_EVAL_BIT (map enables in `enables` too)
+  EvalAttribs eval;              // GL_EVAL_BIT (map enables in `enables` too)
 };
 
 struct ClientAttribFrame {
   GLbitfield mask = 0;
-  PixelStoreState pixelStore;  // GL_CLIENT_PIXEL_STORE_BIT
-  ArrayState arrays;           // GL_CLIENT_VERTEX_ARRAY_BIT
+  PixelStoreState pixelStore;                      // GL_CLIENT_PIXEL_STORE_BIT
+  ArrayState arrays;                               // GL_CLIENT_VERTEX_ARRAY_BIT, with the two
+  GLuint arrayBuffer = 0, elementArrayBuffer = 0;  // buffer bindings of tables 6.7-6.8
 };
 
 }  // namespace softgl::state

@@ -1,6 +1,7 @@
 #include "state/client_attrib_stack.hpp"
 
 #include "state/gl_checks.hpp"
+#include "state/vertex_array_buffers.hpp"
 
 namespace softgl::state {
 
@@ -19,8 +20,17 @@ constexpr ClientAttribGroup kClientAttribGroups[] = {
      [](const Context& c, ClientAttribFrame& f) { f.pixelStore = c.pixelStore; },
      [](Context& c, const ClientAttribFrame& f) { c.pixelStore = f.pixelStore; }},
     {GL_CLIENT_VERTEX_ARRAY_BIT,
-     [](const Context& c, ClientAttribFrame& f) { f.arrays = c.arrays; },
-     [](Context& c, const ClientAttribFrame& f) { c.arrays = f.arrays; }},
+     [](const Context& c, ClientAttribFrame& f) {
+       f.arrays = c.arrays;
+       f.arrayBuffer = c.buffers.arrayBuffer;
+       f.elementArrayBuffer = c.buffers.elementArrayBuffer;
+     },
+     [](Context& c, const ClientAttribFrame& f) {
+       c.arrays = f.arrays;
+       c.buffers.arrayBuffer = f.arrayBuffer;
+       c.buffers.elementArrayBuffer = f.elementArrayBuffer;
+       dropDeletedBindings(c);
+     }},
 };
 
 }  // namespace

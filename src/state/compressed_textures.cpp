@@ -2,6 +2,7 @@
 #include "state/compressed_textures.hpp"
 
 #include "state/gl_checks.hpp"
+#include "state/texture.hpp"
 
 namespace softgl::state {
 
@@ -29,12 +30,9 @@ void rejectCompressedSubImage(Context& ctx, int dims, GLenum target) {
 
 void getCompressedTexImage(Context& ctx, GLenum target, GLint level, void*) {
   if (rejectInsideBeginEnd(ctx)) return;
-  // The targets of glGetTexImage (§6.1.4).
-  const bool face =
-      target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z;
-  if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D && target != GL_TEXTURE_3D && !face)
-    return ctx.setError(GL_INVALID_ENUM);
-  if (level < 0) return ctx.setError(GL_INVALID_VALUE);
+  ImageTarget it;
+  if (!getImageTarget(target, it)) return ctx.setError(GL_INVALID_ENUM);
+  if (level < 0 || level >= maxLevelsOf(it.target)) return ctx.setError(GL_INVALID_VALUE);
   // Whether the level exists or not, it holds no compressed image.
   ctx.setError(GL_INVALID_OPERATION);
 }

@@ -19,4 +19,15 @@ constexpr float normalizeInt(T c) {
   return static_cast<float>(static_cast<double>(c) / kDen);
 }
 
+// A colour or normal component of any command type: integers map as above,
+// floating-point values pass through.
+template <typename T>
+constexpr float normalizeComponent(T v) {
+  if constexpr (std::floating_point<T>) {
+    return static_cast<float>(v);
+  } else {
+    return normalizeInt(v);
+  }
+}
+
 }  // namespace softgl::state

@@ -267,27 +267,35 @@ void applyColorMaterial(Context& ctx) {
   int first = 0, last = 1;
   faceRange(ls.colorMaterialFace, first, last);
   const glm::vec4 c = ctx.current.color;
+  // Only a change revalidates lighting: a glColor per vertex or per batch
+  // with the same colour costs no new plan.
+  bool changed = false;
+  const auto set = [&c, &changed](glm::vec4& v) {
+    changed = changed || v != c;
+    v = c;
+  };
   for (int f = first; f <= last; ++f) {
     pipeline::Material& m = ls.material[static_cast<size_t>(f)];
     switch (ls.colorMaterialMode) {
       case GL_AMBIENT:
-        m.ambient = c;
+        set(m.ambient);
         break;
       case GL_DIFFUSE:
-        m.diffuse = c;
+        set(m.diffuse);
         break;
       case GL_SPECULAR:
-        m.specular = c;
+        set(m.specular);
         break;
       case GL_EMISSION:
-        m.emission = c;
+        set(m.emission);
         break;
       default:  // GL_AMBIENT_AND_DIFFUSE
-        m.ambient = m.diffuse = c;
+        set(m.ambient);
+        set(m.diffuse);
         break;
     }
   }
-  ctx.dirty |= kDirtyLighting;
+  if (changed) ctx.dirty |= kDirtyLighting;
 }
 
 void colorMaterial(Context& ctx, GLenum face, GLenum mode) {

@@ -20,6 +20,10 @@ QueryResult queryBuffers(Context& ctx, GLenum pname) {
       return integer(a.index.buffer);
     case GL_EDGE_FLAG_ARRAY_BUFFER_BINDING:
       return integer(a.edgeFlag.buffer);
+    case GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING:
+      return integer(a.secondaryColor.buffer);
+    case GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING:
+      return integer(a.fogCoord.buffer);
     case GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING:  // of the client active unit
       return integer(a.texcoord[static_cast<size_t>(a.clientActiveTexture - GL_TEXTURE0)].buffer);
     default:

@@ -74,6 +74,9 @@ struct ImageTarget {
 // Valid targets for glTexImage<dims>D (proxies included when allowProxy).
 bool imageTargetOf(GLenum target, int dims, bool allowProxy, ImageTarget& out);
 TextureObject& imageObject(Context& ctx, const ImageTarget& t);
+// The targets of glGetTexImage and glGetCompressedTexImage (§6.1.4): no
+// proxies, faces rather than the cube map.
+bool getImageTarget(GLenum target, ImageTarget& it);
 // A width/height/depth including the border: 0 or 2^k + 2 * border (GL 1.5 §3.8.1).
 bool validTextureSize(int size, int border);
 // Levels a target's images may have, and the largest size.

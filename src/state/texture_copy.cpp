@@ -91,25 +91,17 @@ void copyTexSubImage(Context& ctx, int dims, GLenum target, GLint level, GLint x
     yoffset = 0;
   }
   if (dims < 3) zoffset = 0;
-  ImageTarget it;
-  if (!imageTargetOf(target, dims, false, it)) return ctx.setError(GL_INVALID_ENUM);
-  if (level < 0 || level >= maxLevelsOf(it.target)) return ctx.setError(GL_INVALID_VALUE);
-  TextureObject& obj = imageObject(ctx, it);
-  TexImage& im = obj.images[static_cast<size_t>(it.face)][static_cast<size_t>(level)];
-  const auto fmt = internalFormatOf(im.internalFormat);
-  if (!im.defined() || !fmt) return ctx.setError(GL_INVALID_OPERATION);
-  const int b = im.border;
-  const int64_t x0 = int64_t{xoffset} + b, y0 = dims >= 2 ? int64_t{yoffset} + b : 0,
-                z0 = dims >= 3 ? int64_t{zoffset} + b : 0;
-  if (width < 0 || height < 0 || x0 < 0 || y0 < 0 || z0 < 0 || x0 + width > im.width ||
-      y0 + height > im.height || z0 >= im.depth)
-    return ctx.setError(GL_INVALID_VALUE);
-  if (sourceMissing(ctx, *fmt)) return ctx.setError(GL_INVALID_OPERATION);
+  SubImageDest dest;
+  if (!findSubImage(ctx, dims, target, level, dest) ||
+      !placeSubImage(ctx, dims, xoffset, yoffset, zoffset, width, height, 1, dest))
+    return;
+  if (sourceMissing(ctx, dest.format)) return ctx.setError(GL_INVALID_OPERATION);
   if (width == 0 || height == 0) return;
-  if (!copyRect(ctx, im, *fmt, static_cast<int>(x0), static_cast<int>(y0), static_cast<int>(z0), x,
-                y, width, height))
+  if (!copyRect(ctx, *dest.image, dest.format, dest.x0, dest.y0, dest.z0, x, y, width, height))
     return ctx.setError(GL_OUT_OF_MEMORY);
-  if (obj.params.generateMipmap && level == obj.params.baseLevel) generateMipmaps(obj, it.face);
+  TextureObject& obj = *dest.object;
+  if (obj.params.generateMipmap && level == obj.params.baseLevel)
+    generateMipmaps(obj, dest.target.face);
   ctx.dirty |= kDirtyTexture;
 }
 

@@ -12,16 +12,11 @@
 
 namespace softgl::state {
 
-namespace {
-
-// glGetTexImage's targets: no proxies, faces rather than the cube map.
 bool getImageTarget(GLenum target, ImageTarget& it) {
   for (int dims = 1; dims <= 3; ++dims)
     if (imageTargetOf(target, dims, false, it)) return true;
   return false;
 }
-
-}  // namespace
 
 void getTexImage(Context& ctx, GLenum target, GLint level, GLenum format, GLenum type,
                  void* pixels) {

@@ -165,30 +165,22 @@ void texSubImage(Context& ctx, int dims, GLenum target, GLint level, GLint xoffs
     depth = 1;
     zoffset = 0;
   }
-  ImageTarget it;
-  if (!imageTargetOf(target, dims, false, it)) return ctx.setError(GL_INVALID_ENUM);
-  if (level < 0 || level >= maxLevelsOf(it.target)) return ctx.setError(GL_INVALID_VALUE);
-  TextureObject& obj = imageObject(ctx, it);
-  TexImage& im = obj.images[static_cast<size_t>(it.face)][static_cast<size_t>(level)];
-  const auto fmt = internalFormatOf(im.internalFormat);
-  if (!im.defined() || !fmt) return ctx.setError(GL_INVALID_OPERATION);
+  SubImageDest dest;
+  if (!findSubImage(ctx, dims, target, level, dest)) return;
   raster::PixelFormat pf;
   raster::PixelType pt;
-  if (!checkFormatType(ctx, format, type, fmt->base == raster::TexBaseFormat::Depth, pf, pt))
+  if (!checkFormatType(ctx, format, type, dest.format.base == raster::TexBaseFormat::Depth, pf,
+                       pt) ||
+      !placeSubImage(ctx, dims, xoffset, yoffset, zoffset, width, height, depth, dest))
     return;
-  const int b = im.border;
-  // Offsets count from the first interior texel; the border is at -1 (§3.8.2).
-  const int64_t x0 = int64_t{xoffset} + b, y0 = dims >= 2 ? int64_t{yoffset} + b : 0,
-                z0 = dims >= 3 ? int64_t{zoffset} + b : 0;
-  if (width < 0 || height < 0 || depth < 0 || x0 < 0 || y0 < 0 || z0 < 0 || x0 + width > im.width ||
-      y0 + height > im.height || z0 + depth > im.depth)
-    return ctx.setError(GL_INVALID_VALUE);
   if (src.outOfMemory) return ctx.setError(GL_OUT_OF_MEMORY);
   if (src.data == nullptr || width == 0 || height == 0 || depth == 0) return;
-  if (!uploadTexels(ctx, im, *fmt, static_cast<int>(x0), static_cast<int>(y0), static_cast<int>(z0),
-                    width, height, depth, pf, pt, src))
+  if (!uploadTexels(ctx, *dest.image, dest.format, dest.x0, dest.y0, dest.z0, width, height, depth,
+                    pf, pt, src))
     return ctx.setError(GL_OUT_OF_MEMORY);
-  if (obj.params.generateMipmap && level == obj.params.baseLevel) generateMipmaps(obj, it.face);
+  TextureObject& obj = *dest.object;
+  if (obj.params.generateMipmap && level == obj.params.baseLevel)
+    generateMipmaps(obj, dest.target.face);
   ctx.dirty |= kDirtyTexture;
 }
 

@@ -99,4 +99,42 @@ bool uploadTexels(Context& ctx, TexImage& im, const InternalFormat& fmt, int x0,
   return true;
 }
 
+bool findSubImage(Context& ctx, int dims, GLenum target, GLint level, SubImageDest& out) {
+  if (!imageTargetOf(target, dims, false, out.target)) {
+    ctx.setError(GL_INVALID_ENUM);
+    return false;
+  }
+  if (level < 0 || level >= maxLevelsOf(out.target.target)) {
+    ctx.setError(GL_INVALID_VALUE);
+    return false;
+  }
+  out.object = &imageObject(ctx, out.target);
+  out.image = &out.object->images[static_cast<size_t>(out.target.face)][static_cast<size_t>(level)];
+  const TexImage& im = *out.image;
+  const auto fmt = internalFormatOf(im.internalFormat);
+  if (!im.defined() || !fmt) {
+    ctx.setError(GL_INVALID_OPERATION);
+    return false;
+  }
+  out.format = *fmt;
+  return true;
+}
+
+bool placeSubImage(Context& ctx, int dims, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei w,
+                   GLsizei h, GLsizei d, SubImageDest& out) {
+  const TexImage& im = *out.image;
+  const int b = im.border;
+  const int64_t x0 = int64_t{xoffset} + b, y0 = dims >= 2 ? int64_t{yoffset} + b : 0,
+                z0 = dims >= 3 ? int64_t{zoffset} + b : 0;
+  if (w < 0 || h < 0 || d < 0 || x0 < 0 || y0 < 0 || z0 < 0 || x0 + w > im.width ||
+      y0 + h > im.height || z0 + d > im.depth) {
+    ctx.setError(GL_INVALID_VALUE);
+    return false;
+  }
+  out.x0 = static_cast<int>(x0);
+  out.y0 = static_cast<int>(y0);
+  out.z0 = static_cast<int>(z0);
+  return true;
+}
+
 }  // namespace softgl::state

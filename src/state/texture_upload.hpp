@@ -7,6 +7,25 @@
 
 namespace softgl::state {
 
+// The image a glTexSubImage* or glCopyTexSubImage* call writes (§3.8.2).
+struct SubImageDest {
+  ImageTarget target;
+  TextureObject* object = nullptr;
+  TexImage* image = nullptr;
+  InternalFormat format{};
+  int x0 = 0, y0 = 0, z0 = 0;  // store position of the region (the border is at 0)
+};
+
+// Resolves target and level (GL_INVALID_ENUM, GL_INVALID_VALUE) and requires
+// a defined image (GL_INVALID_OPERATION). False, with the error set, when the
+// command must stop.
+bool findSubImage(Context& ctx, int dims, GLenum target, GLint level, SubImageDest& out);
+
+// Places the w x h x d region: offsets count from the first interior texel,
+// so the border is at -1; a region leaving the image is GL_INVALID_VALUE.
+bool placeSubImage(Context& ctx, int dims, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei w,
+                   GLsizei h, GLsizei d, SubImageDest& dest);
+
 // Sizes the store for the image (zero-filled); false when out of memory.
 bool allocateTexels(TexImage& im, const InternalFormat& fmt);
 

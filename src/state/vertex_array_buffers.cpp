@@ -54,16 +54,37 @@ const void* elementIndices(const Context& ctx, GLsizei count, GLenum type, const
   return obj->data.get() + offsetOf(indices);
 }
 
+namespace {
+
+// Calls f on every ArrayPointer of ArrayState: keep in step when arrays are added.
+template <class F>
+void forEachArray(ArrayState& s, F f) {
+  for (ArrayPointer* a :
+       {&s.vertex, &s.normal, &s.color, &s.index, &s.edgeFlag, &s.secondaryColor, &s.fogCoord})
+    f(*a);
+  for (ArrayPointer& t : s.texcoord) f(t);
+}
+
+void unbind(ArrayPointer& a) {
+  a.buffer = 0;
+  a.pointer = nullptr;
+}
+
+}  // namespace
+
 void detachArrays(Context& ctx, GLuint name) {
-  ArrayState& s = ctx.arrays;
-  auto detach = [name](ArrayPointer& a) {
-    if (a.buffer != name) return;
-    a.buffer = 0;
-    a.pointer = nullptr;
-  };
-  // Every ArrayPointer of ArrayState: keep in step when arrays are added.
-  for (ArrayPointer* a : {&s.vertex, &s.normal, &s.color, &s.index, &s.edgeFlag}) detach(*a);
-  for (ArrayPointer& t : s.texcoord) detach(t);
+  forEachArray(ctx.arrays, [name](ArrayPointer& a) {
+    if (a.buffer == name) unbind(a);
+  });
+}
+
+void dropDeletedBindings(Context& ctx) {
+  const auto dead = [&ctx](GLuint name) { return name != 0 && !findBuffer(ctx, name); };
+  forEachArray(ctx.arrays, [&dead](ArrayPointer& a) {
+    if (dead(a.buffer)) unbind(a);
+  });
+  if (dead(ctx.buffers.arrayBuffer)) ctx.buffers.arrayBuffer = 0;
+  if (dead(ctx.buffers.elementArrayBuffer)) ctx.buffers.elementArrayBuffer = 0;
 }
 
 }  // namespace softgl::state

@@ -10,7 +10,7 @@
 //
 // GL_CLIENT_VERTEX_ARRAY_BIT (tables 6.7-6.8) covers the per-array bindings
 // (ArrayPointer::buffer, inside ArrayState) and also BufferObjectState's
-// arrayBuffer and elementArrayBuffer: glPushClientAttrib must save those two
+// arrayBuffer and elementArrayBuffer: glPushClientAttrib saves those two
 // beside ArrayState.
 #include <cstddef>
 #include <cstdint>
@@ -60,5 +60,10 @@ const void* elementIndices(const Context& ctx, GLsizei count, GLenum type, const
 // to 0; the array's pointer (an offset into the dead store) becomes null so
 // that it is never read as a client address.
 void detachArrays(Context& ctx, GLuint name);
+
+// After glPopClientAttrib: a restored binding (array or GL_ARRAY_BUFFER /
+// GL_ELEMENT_ARRAY_BUFFER) to a buffer deleted since the push becomes 0, as
+// the deletion would have made it.
+void dropDeletedBindings(Context& ctx);
 
 }  // namespace softgl::state

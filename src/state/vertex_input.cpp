@@ -43,7 +43,7 @@ void vertex(Context& ctx, float x, float y, float z, float w) {
   }
   b.edgeFlag.push_back(cur.edgeFlag ? 1 : 0);
   if (!b.materials.empty())
-    b.materialIndex.push_back(static_cast<uint16_t>(b.materials.size() - 1));
+    b.materialIndex.push_back(static_cast<uint32_t>(b.materials.size() - 1));
 }
 
 void color(Context& ctx, float r, float g, float b, float a) {

@@ -16,6 +16,12 @@ add_test(NAME check_gl15_commands
           ${CMAKE_CURRENT_SOURCE_DIR}/gl15_missing.txt)
 set_tests_properties(check_gl15_commands PROPERTIES LABELS "dropin;exports")
 
+# Every extension in GL_EXTENSIONS has its commands exported and reachable.
+add_test(NAME check_extensions
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_extensions.py
+          ${CMAKE_BINARY_DIR}/lib /usr/share/khronos-api/gl.xml)
+set_tests_properties(check_extensions PROPERTIES LABELS "dropin;exports")
+
 # Install into a scratch prefix and build a consumer with find_package and pkg-config.
 add_test(NAME install_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}

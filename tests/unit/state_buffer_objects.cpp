@@ -159,6 +159,54 @@ TEST(StateBufferObjects, DeleteResetsEveryBindingAndTheArrayPointer) {
   EXPECT_EQ(error(), GLenum(GL_NO_ERROR));
 }
 
+TEST(StateBufferObjects, SecondaryColorAndFogCoordArraysRecordAndDropTheirBuffer) {
+  TestContext t;
+  glBindBuffer(GL_ARRAY_BUFFER, 4);
+  glSecondaryColorPointer(3, GL_FLOAT, 0, offset(12));
+  glFogCoordPointer(GL_FLOAT, 0, offset(4));
+  EXPECT_EQ(getInt(GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING), 4);
+  EXPECT_EQ(getInt(GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING), 4);
+  const GLuint name = 4;
+  glDeleteBuffers(1, &name);
+  EXPECT_EQ(getInt(GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING), 0);
+  EXPECT_EQ(getInt(GL_FOG_COORDINATE_ARRAY_BUFFER_BINDING), 0);
+  void* p = &p;
+  glGetPointerv(GL_FOG_COORDINATE_ARRAY_POINTER, &p);
+  EXPECT_EQ(p, nullptr);
+  EXPECT_EQ(error(), GLenum(GL_NO_ERROR));
+}
+
+// GL_CLIENT_VERTEX_ARRAY_BIT holds ARRAY_BUFFER_BINDING and
+// ELEMENT_ARRAY_BUFFER_BINDING (tables 6.7-6.8) beside the arrays.
+TEST(StateBufferObjects, ClientAttribStackSavesTheBufferBindings) {
+  TestContext t;
+  glBindBuffer(GL_ARRAY_BUFFER, 1);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 2);
+  glVertexPointer(2, GL_FLOAT, 0, offset(0));
+  glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
+  glBindBuffer(GL_ARRAY_BUFFER, 5);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+  glVertexPointer(2, GL_FLOAT, 0, offset(0));
+  glPopClientAttrib();
+  EXPECT_EQ(getInt(GL_ARRAY_BUFFER_BINDING), 1);
+  EXPECT_EQ(getInt(GL_ELEMENT_ARRAY_BUFFER_BINDING), 2);
+  EXPECT_EQ(getInt(GL_VERTEX_ARRAY_BUFFER_BINDING), 1);
+  // A buffer deleted while its binding sat on the stack comes back unbound.
+  glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
+  const GLuint one = 1;
+  glDeleteBuffers(1, &one);
+  glPopClientAttrib();
+  EXPECT_EQ(getInt(GL_ARRAY_BUFFER_BINDING), 0);
+  EXPECT_EQ(getInt(GL_VERTEX_ARRAY_BUFFER_BINDING), 0);
+  EXPECT_EQ(getInt(GL_ELEMENT_ARRAY_BUFFER_BINDING), 2);
+  // GL_CLIENT_PIXEL_STORE_BIT alone leaves the bindings alone.
+  glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+  glPopClientAttrib();
+  EXPECT_EQ(getInt(GL_ELEMENT_ARRAY_BUFFER_BINDING), 0);
+  EXPECT_EQ(error(), GLenum(GL_NO_ERROR));
+}
+
 // A red triangle over the whole 8x8 buffer, its vertices in a buffer.
 struct BufferedTriangle {
   TestContext t;
@@ -266,6 +314,11 @@ TEST(StateBufferObjects, BindingQueriesAndMultisampleAndCompressedLimits) {
   EXPECT_EQ(error(), GLenum(GL_INVALID_ENUM));
   glGetCompressedTexImage(GL_TEXTURE_2D, 0, nullptr);
   EXPECT_EQ(error(), GLenum(GL_INVALID_OPERATION));
+  // Levels past the largest possible one are GL_INVALID_VALUE (§6.1.4).
+  glGetCompressedTexImage(GL_TEXTURE_2D, 1000, nullptr);
+  EXPECT_EQ(error(), GLenum(GL_INVALID_VALUE));
+  glGetCompressedTexImage(GL_PROXY_TEXTURE_2D, 0, nullptr);
+  EXPECT_EQ(error(), GLenum(GL_INVALID_ENUM));
 }
 
 }  // namespace

@@ -76,5 +76,18 @@ TEST(StateTransposeMatrices, NullIsIgnoredAndValuesAreTransposed) {
   EXPECT_EQ(out[1], 2.0f);
 }
 
+TEST(StateMatrices, NullLoadAndMultMatrixAreIgnored) {
+  TestContext t;
+  glLoadMatrixf(nullptr);
+  glLoadMatrixd(nullptr);
+  glMultMatrixf(nullptr);
+  glMultMatrixd(nullptr);
+  EXPECT_EQ(error(), GLenum(GL_NO_ERROR));
+  GLfloat out[16] = {};
+  glGetFloatv(GL_MODELVIEW_MATRIX, out);
+  EXPECT_EQ(out[0], 1.0f);  // still the identity
+  EXPECT_EQ(out[1], 0.0f);
+}
+
 }  // namespace
 }  // namespace softgl::state

@@ -19,16 +19,12 @@ file(GLOB SOFTGL_GLUT_SAMPLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/glut/*
 foreach(src ${SOFTGL_GLUT_SAMPLES})
   get_filename_component(sample ${src} NAME_WE)
   set(name softgl-glut-${sample})
-  # freeglut's shapes call glPushClientAttrib/glPopClientAttrib, which softgl
-  # does not export yet: the softgl build waits with the pending GLFW demos.
-  if(SOFTGL_GLFW_PENDING_DEMOS)
-    add_executable(${name} ${src})
-    # Our <GL/gl.h> first; <GL/glut.h> itself comes from the system.
-    target_include_directories(${name} BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/include)
-    target_compile_options(${name} PRIVATE ${SOFTGL_GLUT_WARNINGS})
-    target_link_libraries(${name} PRIVATE ${SOFTGL_GLUT} GL GLU m)
-    set_target_properties(${name} PROPERTIES BUILD_RPATH ${CMAKE_BINARY_DIR}/lib)
-  endif()
+  add_executable(${name} ${src})
+  # Our <GL/gl.h> first; <GL/glut.h> itself comes from the system.
+  target_include_directories(${name} BEFORE PRIVATE ${CMAKE_SOURCE_DIR}/include)
+  target_compile_options(${name} PRIVATE ${SOFTGL_GLUT_WARNINGS})
+  target_link_libraries(${name} PRIVATE ${SOFTGL_GLUT} GL GLU m)
+  set_target_properties(${name} PROPERTIES BUILD_RPATH ${CMAKE_BINARY_DIR}/lib)
   if(SOFTGL_SYSTEM_LIBGL)
     add_executable(${name}-mesa ${src})
     target_compile_options(${name}-mesa PRIVATE ${SOFTGL_GLUT_WARNINGS})

@@ -4,7 +4,9 @@
 #                    several windows, shared lists, bad input -> X errors;
 #   glx.demo.<name>  a GLFW demo's window equals the same frames drawn off
 #                    screen through the OSMesa API, pixel for pixel;
-#   glx.glxgears, glx.glut.<name>  unmodified programs on LD_LIBRARY_PATH.
+#   glx.glxgears     the unmodified glxgears on LD_LIBRARY_PATH;
+#   glx.glut.<name>  a freeglut sample on softgl equals it on Mesa (the
+#                    conformance image rule).
 find_program(SOFTGL_XVFB Xvfb)
 if(NOT SOFTGL_XVFB)
   message(STATUS "Xvfb not found: the GLX tests are not registered")
@@ -37,16 +39,37 @@ if(SOFTGL_GLXGEARS)
                    ${CMAKE_BINARY_DIR}/lib glxgears ${SOFTGL_GLX_OUT}/glxgears.png 50
                    ${SOFTGL_GLXGEARS})
 endif()
+# A freeglut sample's window on softgl against the same window on Mesa:
+# glx.glut.<name> runs the unmodified Mesa-built binary on both,
+# glx.glut.<name>.source the twin built against softgl's headers on softgl.
 foreach(sample teapots planet)
-  # Registered with the softgl build of the samples (see demos/glut.cmake):
-  # freeglut needs glPushClientAttrib first.
-  if(TARGET softgl-glut-${sample} AND TARGET softgl-glut-${sample}-mesa)
+  if(TARGET softgl-glut-${sample}-mesa)
     add_test(NAME glx.glut.${sample}
-             COMMAND ${SOFTGL_GLX_TESTS}/with_xvfb.sh ${SOFTGL_GLX_TESTS}/legacy_program_runs.sh
-                     ${CMAKE_BINARY_DIR}/lib ${sample} ${SOFTGL_GLX_OUT}/glut-${sample}.png 50
+             COMMAND ${SOFTGL_GLX_TESTS}/with_xvfb.sh ${SOFTGL_GLX_TESTS}/program_matches_mesa.sh
+                     ${CMAKE_BINARY_DIR}/lib ${sample} ${SOFTGL_GLX_OUT} 50
+                     $<TARGET_FILE:softgl-glut-${sample}-mesa>
                      $<TARGET_FILE:softgl-glut-${sample}-mesa> -frames 20)
+    if(TARGET softgl-glut-${sample})
+      add_test(NAME glx.glut.${sample}.source
+               COMMAND ${SOFTGL_GLX_TESTS}/with_xvfb.sh ${SOFTGL_GLX_TESTS}/program_matches_mesa.sh
+                       ${CMAKE_BINARY_DIR}/lib ${sample} ${SOFTGL_GLX_OUT} 50
+                       $<TARGET_FILE:softgl-glut-${sample}>
+                       $<TARGET_FILE:softgl-glut-${sample}-mesa> -frames 20)
+    endif()
   endif()
 endforeach()
+# glXUseXFont: text drawn from the server's font through display lists
+# equals the X server's own drawing of it (xfont_string.c says why not Mesa's).
+find_library(SOFTGL_SYSTEM_LIBGL_FOR_GLX NAMES libGL.so.1 PATHS /usr/lib/x86_64-linux-gnu
+             NO_DEFAULT_PATH)
+if(SOFTGL_SYSTEM_LIBGL_FOR_GLX AND EXISTS /usr/include/GL/glx.h)
+  add_executable(softgl_glx_xfont-mesa ${SOFTGL_GLX_TESTS}/xfont_string.c)
+  target_compile_options(softgl_glx_xfont-mesa PRIVATE -Wall -Wextra $<$<BOOL:${SOFTGL_WERROR}>:-Werror>)
+  target_link_libraries(softgl_glx_xfont-mesa PRIVATE ${SOFTGL_SYSTEM_LIBGL_FOR_GLX} X11::X11)
+  add_test(NAME glx.xfont
+           COMMAND ${SOFTGL_GLX_TESTS}/with_xvfb.sh ${SOFTGL_GLX_TESTS}/xfont_matches_x.sh
+                   ${CMAKE_BINARY_DIR}/lib ${SOFTGL_GLX_OUT} $<TARGET_FILE:softgl_glx_xfont-mesa>)
+endif()
 get_property(SOFTGL_GLX_TEST_NAMES DIRECTORY PROPERTY TESTS)
 list(FILTER SOFTGL_GLX_TEST_NAMES INCLUDE REGEX "^glx\\.")
 set_property(TEST ${SOFTGL_GLX_TEST_NAMES} PROPERTY LABELS glx)

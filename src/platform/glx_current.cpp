@@ -2,6 +2,7 @@
 // glXMakeContextCurrent, glXGetCurrent*, and what presents a drawable:
 // glXSwapBuffers, glFlush/glFinish on single-buffered drawables, glXWaitGL.
 #include "platform/glx_objects.hpp"
+#include "state/validate.hpp"
 
 namespace softgl::platform::glx {
 namespace {
@@ -13,11 +14,19 @@ struct Current {
 };
 thread_local Current tCurrent;
 
-// Single-buffered drawables show what was drawn when GL is flushed.
+// Whether flushing ctx shows its drawing: it draws into the front buffer (the
+// only one of a single-buffered drawable; of a double-buffered one with
+// glDrawBuffer(GL_FRONT*)). Back-buffer drawing shows at glXSwapBuffers.
+bool drawsToFront(GLXContext ctx) {
+  if (!ctx->draw) return false;
+  return !ctx->draw->config->doubleBuffer ||
+         (state::drawBuffersOf(ctx->gl) & raster::kDrawFront) != 0;
+}
+
 void presentOnFlush(state::Context&, void* owner) {
   auto* ctx = static_cast<GLXContext>(owner);
   std::lock_guard lock(glxMutex());
-  if (ctx->draw && !ctx->draw->config->doubleBuffer) present(*ctx->draw);
+  if (drawsToFront(ctx)) present(*ctx->draw);
 }
 
 void release(GlxDrawable* d) {
@@ -30,7 +39,7 @@ void release(GlxDrawable* d) {
 void releaseCurrent() {
   GLXContext old = tCurrent.context;
   if (!old) return;
-  if (old->draw && !old->draw->config->doubleBuffer) present(*old->draw);
+  if (drawsToFront(old)) present(*old->draw);
   old->current = false;
   old->gl.onFlush = nullptr;
   GlxDrawable* draw = old->draw;
@@ -177,7 +186,7 @@ GLAPI void GLAPIENTRY glXWaitGL(void) {
   // shown so that X drawing after this call lands on top of it.
   std::lock_guard lock(glxMutex());
   GLXContext ctx = tCurrent.context;
-  if (ctx && ctx->draw && !ctx->draw->config->doubleBuffer) present(*ctx->draw);
+  if (ctx && drawsToFront(ctx)) present(*ctx->draw);
 }
 
 GLAPI void GLAPIENTRY glXWaitX(void) {

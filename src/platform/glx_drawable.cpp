@@ -1,12 +1,17 @@
-// Drawables' buffers: the colour buffer is an XImage (in shared memory when
-// the server has MIT-SHM) that softgl draws into and puts to the window or
-// pixmap; depth, stencil and accumulation are the raster layer's.
+// Drawables' buffers: the front colour buffer is an XImage (in shared memory
+// when the server has MIT-SHM) that softgl draws into and puts to the window
+// or pixmap. A double-buffered drawable's back buffer, depth, stencil and
+// accumulation are the raster layer's (Framebuffer::ownBack); a swap copies
+// the back buffer into the image and puts the image.
 #include <sys/ipc.h>
 #include <sys/shm.h>
 
 #include <cstdlib>
+#include <cstring>
 
 #include "platform/glx_objects.hpp"
+#include "raster/color_format.hpp"
+#include "raster/framebuffer_access.hpp"
 
 namespace softgl::platform::glx {
 namespace {
@@ -54,7 +59,8 @@ XImage* createShmImage(Display* dpy, const __GLXFBConfigRec& c, int w, int h,
 
 XImage* createImage(Display* dpy, const __GLXFBConfigRec& c, int w, int h) {
   const size_t bytes = static_cast<size_t>(w) * static_cast<size_t>(h) * 4;
-  char* data = static_cast<char*>(std::malloc(bytes));
+  // Zeroed: GL_FRONT of a double-buffered window is read before its first swap.
+  char* data = static_cast<char*>(std::calloc(bytes, 1));
   if (!data) return nullptr;
   XImage* img = XCreateImage(dpy, c.visual, static_cast<unsigned>(c.visualDepth), ZPixmap, 0, data,
                              static_cast<unsigned>(w), static_cast<unsigned>(h), 32, 0);
@@ -77,6 +83,8 @@ bool resizeDrawable(GlxDrawable& d, int width, int height) {
   const raster::ColorBuffer old = fb.color;
   Display* dpy = d.display->dpy;
   raster::ColorBuffer& c = fb.color;
+  fb.ownBack = d.config->doubleBuffer;
+  if (!fb.ownBack) fb.back = raster::ColorBuffer{};
   fb.depth.bits = d.config->depthBits;
   fb.stencil.bits = d.config->stencilBits;
   fb.accum.bits = d.config->accumBits;
@@ -108,9 +116,6 @@ bool resizeDrawable(GlxDrawable& d, int width, int height) {
     c.base = d.image->data;
     c.rowBytes = d.image->bytes_per_line;
   }
-  // The drawable has one store, the image a swap presents: GL_BACK renders into
-  // it too (front and back are the same memory until the back gets its own).
-  fb.back = d.config->doubleBuffer ? c : raster::ColorBuffer{};
   framebufferChanged(d);
   return true;
 }
@@ -137,6 +142,15 @@ void present(GlxDrawable& d) {
     XPutImage(dpy, d.target, d.gc, d.image, 0, 0, 0, 0, w, h);
     XFlush(dpy);
   }
+}
+
+void copyBackToFront(GlxDrawable& d) {
+  const raster::Framebuffer& fb = d.framebuffer;
+  if (!fb.back.base || !fb.color.base) return;
+  const auto rowBytes = static_cast<std::size_t>(fb.width()) *
+                        static_cast<std::size_t>(raster::bytesPerPixel(fb.color.format));
+  for (int y = 0; y < fb.height(); ++y)
+    std::memcpy(raster::pixelRow(fb.color, y), raster::pixelRow(fb.back, y), rowBytes);
 }
 
 GlxDrawable* findDrawable(DisplayInfo& info, XID id) {

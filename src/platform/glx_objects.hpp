@@ -127,8 +127,12 @@ GlxDrawable* findDrawable(DisplayInfo& info, XID id);
 bool resizeDrawable(GlxDrawable& d, int width, int height);
 // Follows the size of the X window (no-op for pixmaps and pbuffers).
 void followWindowSize(GlxDrawable& d);
-// Puts the colour buffer to the X window or pixmap.
+// Puts the front colour buffer (the image) to the X window or pixmap.
 void present(GlxDrawable& d);
+// A swap's copy: the back buffer into the front one. The back buffer keeps
+// its contents (GLX 1.4 §3.3.10 leaves them undefined; this is what Mesa's
+// software drivers do too, and what programs drawing incrementally expect).
+void copyBackToFront(GlxDrawable& d);
 // Forgets the drawable now, or when the last context bound to it lets go.
 void destroyDrawable(GlxDrawable& d);
 // Marks every context bound to d for a new framebuffer (after a resize).

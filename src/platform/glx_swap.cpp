@@ -57,8 +57,10 @@ GLAPI void GLAPIENTRY glXSwapBuffers(Display* dpy, GLXDrawable drawable) {
     glxError(*info, GLXBadDrawable, X_GLXSwapBuffers, drawable);
     return;
   }
-  // No effect on single-buffered drawables, pixmaps and pbuffers' fronts.
+  // GLX 1.4 §3.3.10: no effect on single-buffered drawables and pixmaps. A
+  // pbuffer's back becomes its front; nothing is shown.
   if (!d->config->doubleBuffer || d->kind == GlxDrawable::Kind::Pixmap) return;
+  copyBackToFront(*d);
   if (d->kind == GlxDrawable::Kind::Pbuffer) return;
   throttle(*d);
   present(*d);

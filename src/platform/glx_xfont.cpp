@@ -1,21 +1,11 @@
 // glXUseXFont: one display list per glyph, each a glBitmap of the glyph as
 // the X server draws it (into a 1-bit pixmap, read back with XGetImage).
-#include <cstdio>
 #include <vector>
 
 #include "platform/glx_objects.hpp"
-#include "platform/proc_lookup.hpp"
 
 namespace softgl::platform::glx {
 namespace {
-
-using BitmapFn = void (*)(GLsizei, GLsizei, GLfloat, GLfloat, GLfloat, GLfloat, const GLubyte*);
-
-// glBitmap is looked up by name: the pixel-path work that defines it lands
-// separately, and until it does glXUseXFont says so instead of making empty lists.
-BitmapFn bitmapFn() {
-  return reinterpret_cast<BitmapFn>(lookupExportedProc("glBitmap"));
-}
 
 // The metrics of glyph c, or null if the font has none for it.
 const XCharStruct* glyphOf(const XFontStruct& fs, unsigned c) {
@@ -71,11 +61,6 @@ extern "C" GLAPI void GLAPIENTRY glXUseXFont(Font font, int first, int count, in
     return;
   }
   if (count <= 0 || first < 0) return;
-  const BitmapFn bitmap = bitmapFn();
-  if (!bitmap) {
-    std::fprintf(stderr, "softgl: glXUseXFont: glBitmap is not implemented yet; no lists made\n");
-    return;
-  }
   XFontStruct* fs = XQueryFont(dpy, font);  // a bad font is reported by Xlib (BadFont)
   if (!fs) return;
   const int maxW = fs->max_bounds.rbearing - fs->min_bounds.lbearing;
@@ -99,10 +84,10 @@ extern "C" GLAPI void GLAPIENTRY glXUseXFont(Font font, int first, int count, in
       const int w = ch->rbearing - ch->lbearing, h = ch->ascent + ch->descent;
       if (w > 0 && h > 0 && w <= maxW && h <= maxH) {
         const auto bits = rasterize(dpy, pixmap, gc, *ch, c, w, h);
-        bitmap(w, h, static_cast<GLfloat>(-ch->lbearing), static_cast<GLfloat>(ch->descent),
-               static_cast<GLfloat>(ch->width), 0.0f, bits.data());
+        glBitmap(w, h, static_cast<GLfloat>(-ch->lbearing), static_cast<GLfloat>(ch->descent),
+                 static_cast<GLfloat>(ch->width), 0.0f, bits.data());
       } else {
-        bitmap(0, 0, 0.0f, 0.0f, static_cast<GLfloat>(ch->width), 0.0f, nullptr);
+        glBitmap(0, 0, 0.0f, 0.0f, static_cast<GLfloat>(ch->width), 0.0f, nullptr);
       }
     }
     glEndList();

@@ -2,7 +2,9 @@
 // The object behind an OSMesaContext handle and the helpers the OSMesa entry
 // points share. The struct lives in the global namespace because the public
 // header names it (typedef struct osmesa_context* OSMesaContext).
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "GL/osmesa.h"
 #include "raster/framebuffer.hpp"
@@ -23,6 +25,12 @@ struct osmesa_context {
   int width = 0, height = 0;
   int rowLength = 0;  // OSMESA_ROW_LENGTH in pixels as the user set it; 0 means the width
   bool yUp = true;    // OSMESA_Y_UP
+  // OSMesaGetDepthBuffer of a 16-bit depth buffer hands out 2-byte values, as
+  // Mesa does; the raster layer stores 32-bit ones, so this copy is what the
+  // pointer shows, refreshed by every later glFlush/glFinish (when Mesa's
+  // values are final too) and OSMesaGetDepthBuffer.
+  std::vector<uint16_t> depth16;
+  bool depth16Exported = false;
 };
 
 namespace softgl::platform {
@@ -71,5 +79,8 @@ void releaseIfCurrent(OSMesaContext ctx);
 // Points ctx's colour buffer at its bound memory with the current row length
 // and orientation and tells the GL context the drawable changed.
 void applyColorLayout(osmesa_context& ctx);
+
+// Copies the depth buffer into ctx.depth16 (16-bit depth buffers).
+void refreshDepth16(osmesa_context& ctx);
 
 }  // namespace softgl::platform

@@ -5,6 +5,20 @@
 
 namespace softgl::platform {
 
+void refreshDepth16(osmesa_context& ctx) {
+  const auto& values = ctx.framebuffer.depth.values;
+  ctx.depth16.assign(values.begin(), values.end());  // 16-bit values: no bits lost
+}
+
+namespace {
+
+void refreshOnFlush(state::Context&, void* owner) {
+  auto* ctx = static_cast<osmesa_context*>(owner);
+  if (ctx->depth16Exported && ctx->framebuffer.depth.bits == 16) refreshDepth16(*ctx);
+}
+
+}  // namespace
+
 void applyColorLayout(osmesa_context& ctx) {
   raster::ColorBuffer& c = ctx.framebuffer.color;
   c.base = ctx.buffer;
@@ -74,6 +88,8 @@ GLAPI GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GL
     return GL_FALSE;
   }
   platform::makeCurrent(ctx);
+  ctx->gl.onFlush = platform::refreshOnFlush;
+  ctx->gl.flushOwner = ctx;
   platform::applyColorLayout(*ctx);
   return GL_TRUE;
 }

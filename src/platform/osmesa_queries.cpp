@@ -64,9 +64,16 @@ GLAPI void GLAPIENTRY OSMesaGetIntegerv(GLint pname, GLint* value) {
 GLAPI GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint* width, GLint* height,
                                                 GLint* bytesPerValue, void** buffer) {
   BufferReport r;
-  if (c && c->framebuffer.depth.bits != 0 && !c->framebuffer.depth.values.empty())
-    r = {c->width, c->height, static_cast<GLint>(sizeof(uint32_t)),
-         c->framebuffer.depth.values.data()};
+  if (c && c->framebuffer.depth.bits != 0 && !c->framebuffer.depth.values.empty()) {
+    if (c->framebuffer.depth.bits == 16) {
+      softgl::platform::refreshDepth16(*c);
+      c->depth16Exported = true;
+      r = {c->width, c->height, static_cast<GLint>(sizeof(uint16_t)), c->depth16.data()};
+    } else {
+      r = {c->width, c->height, static_cast<GLint>(sizeof(uint32_t)),
+           c->framebuffer.depth.values.data()};
+    }
+  }
   return report(r, width, height, bytesPerValue, buffer);
 }
 

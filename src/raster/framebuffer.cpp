@@ -75,7 +75,7 @@ bool Framebuffer::resizeAncillary() {
       back = color;
       back.base = pixels ? backStore_.data() : nullptr;
       back.rowBytes = static_cast<std::ptrdiff_t>(w * bpp);
-      back.yUp = true;
+      back.yUp = color.yUp;  // same row order: a swap copies row for row
     }
   } catch (const std::bad_alloc&) {
     return false;

@@ -72,6 +72,37 @@ class Glx : public ::testing::Test {
     return win;
   }
 
+  // The first config glXChooseFBConfig gives for `want` (null: none).
+  GLXFBConfig firstConfig(const int* want) {
+    int n = 0;
+    GLXFBConfig* configs = glXChooseFBConfig(dpy, DefaultScreen(dpy), want, &n);
+    GLXFBConfig config = configs && n > 0 ? configs[0] : nullptr;
+    if (configs) XFree(configs);
+    return config;
+  }
+
+  // A mapped double-buffered window with a new context current on it, swap
+  // interval 0; endWindow() releases and destroys the context.
+  struct WindowContext {
+    XVisualInfo* vi = nullptr;
+    Window win = 0;
+    GLXContext ctx = nullptr;
+  };
+  WindowContext startWindow(int w, int h) {
+    WindowContext c;
+    c.vi = chooseDoubleBuffered();
+    if (!c.vi) return c;
+    c.win = makeWindow(c.vi, w, h);
+    c.ctx = glXCreateContext(dpy, c.vi, nullptr, True);
+    if (c.ctx && glXMakeCurrent(dpy, c.win, c.ctx)) glXSwapIntervalEXT(dpy, c.win, 0);
+    return c;
+  }
+  void endWindow(const WindowContext& c) {
+    glXMakeCurrent(dpy, None, nullptr);
+    if (c.ctx) glXDestroyContext(dpy, c.ctx);
+    if (c.vi) XFree(c.vi);
+  }
+
   // The pixel the X server has at (x, y) from the top of the window, as 0xRRGGBB.
   unsigned long windowPixel(Window win, int x, int y) {
     XSync(dpy, False);
@@ -80,6 +111,15 @@ class Glx : public ::testing::Test {
     const unsigned long p = XGetPixel(img, 0, 0) & 0xffffff;
     XDestroyImage(img);
     return p;
+  }
+
+  // The colour glReadPixels gives at (x, y) of `buffer` (GL_FRONT, GL_BACK), as 0xRRGGBB.
+  static unsigned long readPixel(GLenum buffer, int x, int y) {
+    glReadBuffer(buffer);
+    GLubyte px[4] = {};
+    glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    return (static_cast<unsigned long>(px[0]) << 16) | (static_cast<unsigned long>(px[1]) << 8) |
+           px[2];
   }
 
   Display* dpy = nullptr;
@@ -219,12 +259,9 @@ TEST_F(Glx, DrawSwapAndSee) {
 }
 
 TEST_F(Glx, ResizeIsFollowed) {
-  XVisualInfo* vi = chooseDoubleBuffered();
-  ASSERT_NE(vi, nullptr);
-  Window win = makeWindow(vi, 40, 30);
-  GLXContext ctx = glXCreateContext(dpy, vi, nullptr, True);
-  ASSERT_TRUE(glXMakeCurrent(dpy, win, ctx));
-  glXSwapIntervalEXT(dpy, win, 0);
+  const WindowContext c = startWindow(40, 30);
+  ASSERT_EQ(glXGetCurrentContext(), c.ctx);
+  const Window win = c.win;
   XResizeWindow(dpy, win, 120, 90);
   XSync(dpy, False);
   glXSwapBuffers(dpy, win);  // picks up the new size for the next frame
@@ -238,9 +275,7 @@ TEST_F(Glx, ResizeIsFollowed) {
   glClear(GL_COLOR_BUFFER_BIT);
   glXSwapBuffers(dpy, win);
   EXPECT_EQ(windowPixel(win, 119, 89), 0x0000ffu);  // the new corner is drawn
-  glXMakeCurrent(dpy, None, nullptr);
-  glXDestroyContext(dpy, ctx);
-  XFree(vi);
+  endWindow(c);
 }
 
 TEST_F(Glx, TwoWindowsTwoContextsSharedLists) {
@@ -285,6 +320,132 @@ TEST_F(Glx, TwoWindowsTwoContextsSharedLists) {
   XFree(vi);
 }
 
+// A double-buffered window has its own back buffer: drawing into it leaves
+// the window as it is until glXSwapBuffers; GL_FRONT draws into the window's
+// buffer and shows on glFlush; GL_FRONT_AND_BACK blends into each buffer
+// with its own destination.
+TEST_F(Glx, BackBufferShowsOnlyAtSwap) {
+  const WindowContext c = startWindow(32, 32);
+  ASSERT_EQ(glXGetCurrentContext(), c.ctx);
+  const Window win = c.win;
+  GLint drawBuffer = 0;
+  glGetIntegerv(GL_DRAW_BUFFER, &drawBuffer);
+  EXPECT_EQ(drawBuffer, GL_BACK);
+  glClearColor(1.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glXSwapBuffers(dpy, win);
+  EXPECT_EQ(windowPixel(win, 8, 8), 0xff0000u);
+
+  glClearColor(0.0f, 0.0f, 1.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glFinish();
+  EXPECT_EQ(windowPixel(win, 8, 8), 0xff0000u);  // the back buffer is not shown
+  EXPECT_EQ(readPixel(GL_FRONT, 8, 8), 0xff0000u);
+  EXPECT_EQ(readPixel(GL_BACK, 8, 8), 0x0000ffu);
+  glXSwapBuffers(dpy, win);
+  EXPECT_EQ(windowPixel(win, 8, 8), 0x0000ffu);
+  EXPECT_EQ(readPixel(GL_FRONT, 8, 8), 0x0000ffu);
+  EXPECT_EQ(readPixel(GL_BACK, 8, 8), 0x0000ffu);  // ours keeps the back after a swap
+
+  glDrawBuffer(GL_FRONT);
+  glClearColor(0.0f, 1.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glFlush();
+  EXPECT_EQ(windowPixel(win, 8, 8), 0x00ff00u);
+  EXPECT_EQ(readPixel(GL_BACK, 8, 8), 0x0000ffu);
+
+  // Front green, back blue; add red 0.5 to both (GL_ONE, GL_ONE).
+  glDrawBuffer(GL_FRONT_AND_BACK);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
+  glColor3f(0.5f, 0.0f, 0.0f);
+  glRectf(-1.0f, -1.0f, 1.0f, 1.0f);
+  glDisable(GL_BLEND);
+  glFlush();
+  EXPECT_EQ(readPixel(GL_FRONT, 8, 8), 0x80ff00u);
+  EXPECT_EQ(readPixel(GL_BACK, 8, 8), 0x8000ffu);
+  EXPECT_EQ(windowPixel(win, 8, 8), 0x80ff00u);
+  glXSwapBuffers(dpy, win);
+  EXPECT_EQ(windowPixel(win, 8, 8), 0x8000ffu);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  EXPECT_EQ(lastError(), 0);
+  endWindow(c);
+}
+
+// GLX 1.4 §3.3.10: a pbuffer's swap makes its back buffer the front one; a
+// pixmap's swap does nothing.
+TEST_F(Glx, PbufferSwapsPixmapDoesNot) {
+  const int want[] = {GLX_DRAWABLE_TYPE, GLX_PBUFFER_BIT | GLX_PIXMAP_BIT, GLX_DOUBLEBUFFER, True,
+                      None};
+  GLXFBConfig config = firstConfig(want);
+  ASSERT_NE(config, nullptr);
+  GLXContext ctx = glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, nullptr, True);
+  ASSERT_NE(ctx, nullptr);
+  const int pbAttribs[] = {GLX_PBUFFER_WIDTH, 8, GLX_PBUFFER_HEIGHT, 8, None};
+  GLXPbuffer pb = glXCreatePbuffer(dpy, config, pbAttribs);
+  ASSERT_TRUE(glXMakeContextCurrent(dpy, pb, pb, ctx));
+  glClearColor(0.0f, 1.0f, 1.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  EXPECT_EQ(readPixel(GL_FRONT, 1, 1), 0x000000u);
+  glXSwapBuffers(dpy, pb);
+  EXPECT_EQ(readPixel(GL_FRONT, 1, 1), 0x00ffffu);
+
+  XVisualInfo* vi = glXGetVisualFromFBConfig(dpy, config);
+  ASSERT_NE(vi, nullptr);
+  Pixmap pixmap =
+      XCreatePixmap(dpy, RootWindow(dpy, vi->screen), 8, 8, static_cast<unsigned>(vi->depth));
+  GLXPixmap gp = glXCreatePixmap(dpy, config, pixmap, nullptr);
+  ASSERT_TRUE(glXMakeCurrent(dpy, gp, ctx));
+  glClearColor(1.0f, 1.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glXSwapBuffers(dpy, gp);
+  EXPECT_EQ(readPixel(GL_FRONT, 1, 1), 0x000000u);
+  EXPECT_EQ(readPixel(GL_BACK, 1, 1), 0xffff00u);
+  glXMakeCurrent(dpy, None, nullptr);
+  glXDestroyPixmap(dpy, gp);
+  XFreePixmap(dpy, pixmap);
+  glXDestroyPbuffer(dpy, pb);
+  glXDestroyContext(dpy, ctx);
+  XFree(vi);
+  EXPECT_EQ(lastError(), 0);
+}
+
+// glXUseXFont: one list per glyph, each a glBitmap that moves the raster
+// position by the glyph's width, a blank glyph (space) too (GL 1.5 §3.7).
+TEST_F(Glx, UseXFontListsAdvanceByTheGlyphWidths) {
+  const WindowContext c = startWindow(64, 32);
+  ASSERT_EQ(glXGetCurrentContext(), c.ctx);
+  XFontStruct* font = XLoadQueryFont(dpy, "fixed");
+  ASSERT_NE(font, nullptr);
+  const GLuint base = glGenLists(128);
+  glXUseXFont(font->fid, 0, 128, static_cast<int>(base));
+  EXPECT_EQ(lastError(), 0);
+  EXPECT_TRUE(glIsList(base + 'A'));
+  glMatrixMode(GL_PROJECTION);
+  glOrtho(0, 64, 0, 32, -1, 1);
+  glRasterPos2i(2, 10);
+  const char text[] = "A A";
+  glListBase(base);
+  glCallLists(3, GL_UNSIGNED_BYTE, text);
+  GLfloat pos[4] = {};
+  glGetFloatv(GL_CURRENT_RASTER_POSITION, pos);
+  int advance = 0;  // the widths of 'A', ' ', 'A'
+  for (const char glyph : {'A', ' ', 'A'})
+    advance += font->per_char ? font->per_char[glyph - font->min_char_or_byte2].width
+                              : font->max_bounds.width;
+  EXPECT_GT(advance, 0);
+  EXPECT_EQ(pos[0], 2.0f + static_cast<float>(advance));
+  EXPECT_EQ(pos[1], 10.0f);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  // Not while a list is being compiled (GLX 1.4 §3.3.8: GLXBadContextState).
+  glNewList(base + 200, GL_COMPILE);
+  glXUseXFont(font->fid, 0, 1, static_cast<int>(base));
+  glEndList();
+  EXPECT_EQ(lastError(), errorBase + GLXBadContextState);
+  XFreeFont(dpy, font);
+  endWindow(c);
+}
+
 TEST_F(Glx, SingleBufferedShowsOnFlush) {
   int attribs[] = {GLX_RGBA, GLX_RED_SIZE, 1, None};
   XVisualInfo* vi = glXChooseVisual(dpy, DefaultScreen(dpy), attribs);
@@ -307,11 +468,8 @@ TEST_F(Glx, SingleBufferedShowsOnFlush) {
 TEST_F(Glx, GlxWindowPbufferAndPixmap) {
   const int want[] = {GLX_DRAWABLE_TYPE, GLX_WINDOW_BIT | GLX_PBUFFER_BIT | GLX_PIXMAP_BIT,
                       GLX_DOUBLEBUFFER, False, None};
-  int n = 0;
-  GLXFBConfig* configs = glXChooseFBConfig(dpy, DefaultScreen(dpy), want, &n);
-  ASSERT_GT(n, 0);
-  GLXFBConfig config = configs[0];
-  XFree(configs);
+  GLXFBConfig config = firstConfig(want);
+  ASSERT_NE(config, nullptr);
   GLXContext ctx = glXCreateNewContext(dpy, config, GLX_RGBA_TYPE, nullptr, True);
   ASSERT_NE(ctx, nullptr);
   int value = 0;

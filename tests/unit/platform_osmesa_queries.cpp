@@ -67,7 +67,8 @@ TEST(PlatformOSMesaQueries, PixelStoreErrorsLeaveTheLayoutAlone) {
   OSMesaDestroyContext(c);
 }
 
-TEST(PlatformOSMesaQueries, DepthBufferIsOneWordPerPixelAndHoldsTheClearValue) {
+// Mesa's report: 2 bytes per value for a 16-bit depth buffer, else 4.
+TEST(PlatformOSMesaQueries, DepthBufferValuesAreMesaSizedAndHoldTheClearValue) {
   for (const int bits : {16, 24, 32}) {
     std::vector<uint32_t> buf(6 * 4);
     OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, bits, 0, 0, nullptr);
@@ -78,18 +79,21 @@ TEST(PlatformOSMesaQueries, DepthBufferIsOneWordPerPixelAndHoldsTheClearValue) {
     ASSERT_TRUE(OSMesaGetDepthBuffer(c, &w, &h, &bpv, &p));
     EXPECT_EQ(w, 6);
     EXPECT_EQ(h, 4);
-    EXPECT_EQ(bpv, 4);
+    EXPECT_EQ(bpv, bits == 16 ? 2 : 4);
     ASSERT_NE(p, nullptr);
+    // The values as the pointer shows them after glFinish.
+    auto value = [&](int i) -> uint32_t {
+      return bpv == 2 ? static_cast<const uint16_t*>(p)[i] : static_cast<const uint32_t*>(p)[i];
+    };
     glClearDepth(1.0);
     glClear(GL_DEPTH_BUFFER_BIT);
     glFinish();
-    const auto* d = static_cast<const uint32_t*>(p);
     const uint32_t maxValue = bits == 32 ? 0xFFFFFFFFu : (1u << bits) - 1u;
-    for (int i = 0; i < 6 * 4; ++i) ASSERT_EQ(d[i], maxValue) << bits << " bits, value " << i;
+    for (int i = 0; i < 6 * 4; ++i) ASSERT_EQ(value(i), maxValue) << bits << " bits, value " << i;
     glClearDepth(0.0);
     glClear(GL_DEPTH_BUFFER_BIT);
     glFinish();
-    for (int i = 0; i < 6 * 4; ++i) ASSERT_EQ(d[i], 0u) << bits << " bits, value " << i;
+    for (int i = 0; i < 6 * 4; ++i) ASSERT_EQ(value(i), 0u) << bits << " bits, value " << i;
     OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
     OSMesaDestroyContext(c);
   }

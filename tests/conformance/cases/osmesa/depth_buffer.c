@@ -1,4 +1,5 @@
-/* OSMesaGetDepthBuffer: its size, bytes per value, and the values a ramp left in it. */
+/* OSMesaGetDepthBuffer: its size, bytes per value (Mesa: 2 for a 16-bit depth buffer), and the
+   values a ramp left in it, read again after more drawing and glFinish. */
 #include "case.h"
 
 int main(int argc, char** argv) {
@@ -21,14 +22,15 @@ int main(int argc, char** argv) {
   GLboolean ok = OSMesaGetDepthBuffer(ctx, &w, &h, &bpv, &d);
   log_int("OSMesaGetDepthBuffer", ok);
   log_ints("width, height", 2, (GLint[2]){w, h});
-  log_int("bytes per value is 2 or 4", bpv == 2 || bpv == 4);
-  if (ok && (bpv == 2 || bpv == 4)) { /* the layout of a value is the implementation's */
-    unsigned long z[3];
-    for (int i = 0; i < 3; ++i) {
-      int at = (i == 0 ? 0 : i == 1 ? 16 : 31) * w + 3;
-      z[i] = bpv == 2 ? ((const GLushort*)d)[at] : ((const GLuint*)d)[at];
-    }
-    log_int("depth grows along the ramp (rows 0 < 16 < 31)", z[0] < z[1] && z[1] < z[2]);
+  log_int("bytes per value", bpv);
+  if (ok && bpv == 2) {
+    const GLushort* z = (const GLushort*)d;
+    log_ints("depth at rows 0, 16, 31", 3, (GLint[3]){z[3], z[16 * w + 3], z[31 * w + 3]});
+    /* The pointer keeps showing the buffer: clear it to 0.25, finish, read it again. */
+    glClearDepth(0.25);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glFinish();
+    log_int("after clearing to 0.25", z[5 * w + 7]);
   }
   return case_finish();
 }

@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   glEnable(GL_TEXTURE_2D);
   tex_quad(0, 0, 48, 48, 0, 0, 1, 1);
   glDisable(GL_TEXTURE_2D);
-  GLubyte line[8 * 4];
+  GLubyte line[8 * 8 * 4]; /* tex_gradient fills n x n; the 1D image is row 0 */
   tex_gradient(line, 8);
   glTexImage1D(GL_TEXTURE_1D, 0, GL_RGB, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, line);
   glTexSubImage1D(GL_TEXTURE_1D, 0, 3, 3, GL_RGBA, GL_UNSIGNED_BYTE, sub);

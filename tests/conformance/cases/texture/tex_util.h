@@ -93,6 +93,47 @@ static inline void tex_params(GLenum min, GLenum mag, GLenum wrap) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, (GLint)wrap);
 }
 
+/* A quad over window pixels [x0,x1] x [y0,y1] with s, t from 0 to 1 and r going from r0 on
+ * the left edge to r1 on the right (3D textures, depth comparisons). */
+static inline void tex_quad_r(float x0, float y0, float x1, float y1, float r0, float r1) {
+  glColor4f(1, 1, 1, 1);
+  glBegin(GL_QUADS);
+  glTexCoord3f(0, 0, r0);
+  glVertex2f(x0, y0);
+  glTexCoord3f(1, 0, r1);
+  glVertex2f(x1, y0);
+  glTexCoord3f(1, 1, r1);
+  glVertex2f(x1, y1);
+  glTexCoord3f(0, 1, r0);
+  glVertex2f(x0, y1);
+  glEnd();
+}
+
+/* Uploads a 4x4 GL_RGBA image from `src` as `format`/`type`, logs the error, draws it NEAREST
+ * in 16x16 cell k (four cells a row) and logs the stored texels as RGBA bytes. */
+static inline void tex_upload_cell(int k, GLenum format, GLenum type, const void* src) {
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, format, type, src);
+  log_error("upload");
+  tex_params(GL_NEAREST, GL_NEAREST, GL_REPEAT);
+  const float x = 16.0f * (float)(k % 4), y = 16.0f * (float)(k / 4);
+  tex_quad(x, y, x + 16, y + 16, 0, 0, 1, 1);
+  GLubyte back[64];
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, back);
+  log_bytes("texels", 64, back);
+}
+
+/* The floor cases' stage: a w x h context cleared to dark grey, the level-coloured 64x64
+ * mipmap bound with `min` minification and LINEAR magnification, GL_TEXTURE_2D on. */
+static inline void tex_mip_floor_stage(int argc, char** argv, int w, int h, GLenum min) {
+  case_init(argc, argv, w, h);
+  glClearColor(0.1f, 0.1f, 0.1f, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  tex_level_colours(64);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, (GLint)min);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glEnable(GL_TEXTURE_2D);
+}
+
 /* Clears to dark grey and sets the pixel projection. */
 static inline void tex_stage(void) {
   glClearColor(0.1f, 0.1f, 0.1f, 1);
@@ -102,13 +143,7 @@ static inline void tex_stage(void) {
 
 /* The floor case: a level-coloured checker mipmap minified with `min`. */
 static inline int tex_floor_case(int argc, char** argv, GLenum min) {
-  case_init(argc, argv, 128, 96);
-  glClearColor(0.1f, 0.1f, 0.1f, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
-  tex_level_colours(64);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, (GLint)min);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glEnable(GL_TEXTURE_2D);
+  tex_mip_floor_stage(argc, argv, 128, 96, min);
   tex_floor(6);
   log_error("after drawing");
   GLint v;
@@ -137,6 +172,50 @@ static inline int tex_wrap_case(int argc, char** argv, GLenum wrap, GLenum filte
   GLfloat got[4];
   glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, got);
   log_floats("GL_TEXTURE_BORDER_COLOR", 4, got);
+  return case_finish();
+}
+
+/* The formats case: for each internal format, an 8x8 image (R = i, G = j, B = i ^ j,
+ * A = i + j ramps; `type` GL_UNSIGNED_BYTE RGBA source) drawn NEAREST in a 16x16 cell, four
+ * cells a row; the queried GL_TEXTURE_INTERNAL_FORMAT is logged. Alpha reaches the image
+ * through the default GL_MODULATE, so every component the store keeps is visible. */
+static inline int tex_formats_case(int argc, char** argv, const GLenum* formats, int n) {
+  case_init(argc, argv, 64, 16 * ((n + 3) / 4));
+  tex_stage();
+  GLubyte img[8 * 8 * 4];
+  tex_gradient(img, 8);
+  for (int j = 0; j < 8; ++j)
+    for (int i = 0; i < 8; ++i) img[4 * (j * 8 + i) + 3] = (GLubyte)(255 - (i + j) * 17);
+  glEnable(GL_TEXTURE_2D);
+  for (int k = 0; k < n; ++k) {
+    glTexImage2D(GL_TEXTURE_2D, 0, (GLint)formats[k], 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    tex_params(GL_NEAREST, GL_NEAREST, GL_REPEAT);
+    GLint f;
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT, &f);
+    log_int("GL_TEXTURE_INTERNAL_FORMAT", f);
+    const float x = 16.0f * (float)(k % 4), y = 16.0f * (float)(k / 4);
+    tex_quad(x, y, x + 16, y + 16, 0, 0, 1, 1);
+  }
+  log_error("after drawing");
+  return case_finish();
+}
+
+/* The magnification case: an 8x8 gradient stretched over a quad rotated by 20 degrees, so
+ * texel edges cross pixels at every angle, magnified with `mag` (GL 1.5 3.8.9). */
+static inline int tex_mag_case(int argc, char** argv, GLenum mag) {
+  case_init(argc, argv, 96, 96);
+  tex_stage();
+  GLubyte img[8 * 8 * 4];
+  tex_gradient(img, 8);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
+  tex_params(mag == GL_NEAREST ? GL_LINEAR : GL_NEAREST, mag, GL_REPEAT);
+  glEnable(GL_TEXTURE_2D);
+  glTranslatef(48, 48, 0);
+  glRotatef(20, 0, 0, 1);
+  tex_quad(-36, -36, 36, 36, 0, 0, 1, 1);
+  GLint v;
+  glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, &v);
+  log_int("GL_TEXTURE_MAG_FILTER", v);
   return case_finish();
 }
 

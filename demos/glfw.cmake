@@ -29,10 +29,10 @@ if(SOFTGL_MESA_LIBGL AND EXISTS /usr/include/GL/gl.h)
                         PNG::PNG)
 endif()
 
-# The terrain (texturing, fog) and the reflection (blending, stencil) call
-# entry points softgl does not export yet (issues 4 and 5): until they land
-# only their -mesa twins are built. Turn this on once they link.
-option(SOFTGL_GLFW_PENDING_DEMOS "Build the GLFW demos that need texturing/fog/blending" OFF)
+# The terrain (texturing, fog) and the reflection (blending, stencil) waited
+# for texturing on screen (issues 4 and 5); they render as their Mesa twins do
+# now (glx.demo.terrain.mesa, glx.demo.reflection.mesa). OFF builds only the twins.
+option(SOFTGL_GLFW_PENDING_DEMOS "Build the GLFW demos that need texturing/fog/blending" ON)
 
 # softgl_glfw_demo(<name> <source>... [PENDING] [LIBS lib...])
 function(softgl_glfw_demo name)

@@ -22,15 +22,22 @@ target_link_libraries(softgl_glx_tests PRIVATE GL X11::X11 GTest::gtest GTest::g
 set_target_properties(softgl_glx_tests PROPERTIES BUILD_RPATH ${CMAKE_BINARY_DIR}/lib)
 add_test(NAME glx.api COMMAND ${SOFTGL_GLX_TESTS}/with_xvfb.sh $<TARGET_FILE:softgl_glx_tests>)
 
+# glx.demo.<name>: the window equals the same frames through OSMesa;
+# glx.demo.<name>.mesa: the window agrees with the Mesa-built twin's window on
+# Mesa (the conformance image rule).
 foreach(demo gears lights terrain reflection objviewer)
   if(TARGET softgl-glfw-${demo})
     add_test(NAME glx.demo.${demo}
              COMMAND ${SOFTGL_GLX_TESTS}/with_xvfb.sh ${SOFTGL_GLX_TESTS}/demo_matches_offscreen.sh
                      $<TARGET_FILE:softgl-glfw-${demo}> 30 320x240 ${SOFTGL_GLX_OUT})
+    if(TARGET softgl-glfw-${demo}-mesa)
+      add_test(NAME glx.demo.${demo}.mesa
+               COMMAND ${SOFTGL_GLX_TESTS}/with_xvfb.sh ${SOFTGL_GLX_TESTS}/demo_matches_mesa.sh
+                       $<TARGET_FILE:softgl-glfw-${demo}> $<TARGET_FILE:softgl-glfw-${demo}-mesa>
+                       30 320x240 ${SOFTGL_GLX_OUT})
+    endif()
   endif()
 endforeach()
-# glx.demo.terrain and glx.demo.reflection exist once their softgl builds do
-# (SOFTGL_GLFW_PENDING_DEMOS, demos/glfw.cmake).
 
 find_program(SOFTGL_GLXGEARS glxgears)
 if(SOFTGL_GLXGEARS)

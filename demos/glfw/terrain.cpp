@@ -131,6 +131,9 @@ class Terrain : public Scene {
  private:
   // Level 0 and its box-filtered reductions down to 1x1.
   static void uploadMipmaps() {
+    // Rows of RGB bytes are tightly packed: the 2x2 level's 6-byte rows are not
+    // 4-aligned (the default alignment would read past the level).
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     int size = kTextureSize;
     std::vector<unsigned char> level(static_cast<size_t>(size) * size * 3);
     for (int t = 0; t < size; ++t)

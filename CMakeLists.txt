@@ -57,9 +57,22 @@ file(WRITE ${CMAKE_BINARY_DIR}/softgl_empty.c "/* libsoftgl.so.0 is made of soft
 add_library(softgl SHARED ${CMAKE_BINARY_DIR}/softgl_empty.c)
 set_target_properties(softgl PROPERTIES VERSION 0.1.0 SOVERSION 0)
 target_link_libraries(softgl PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,softgl_impl>")
+# Extension names of core commands (glActiveTextureARB, ...) at the core
+# addresses, from gl.xml's aliases: a linker script of symbol assignments.
+set(SOFTGL_GL_XML /usr/share/khronos-api/gl.xml CACHE FILEPATH "The Khronos registry's gl.xml")
+set(SOFTGL_ALIASES ${CMAKE_BINARY_DIR}/gl_aliases.ld)
+add_custom_command(OUTPUT ${SOFTGL_ALIASES}
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/gen_gl_aliases.py
+          $<TARGET_FILE:softgl_impl> ${SOFTGL_GL_XML} ${SOFTGL_ALIASES}
+  DEPENDS softgl_impl ${CMAKE_SOURCE_DIR}/tools/gen_gl_aliases.py
+  COMMENT "Extension aliases of the GL commands")
+add_custom_target(softgl_aliases DEPENDS ${SOFTGL_ALIASES})
+add_dependencies(softgl softgl_aliases)
 target_link_options(softgl PRIVATE
-  -Wl,--version-script=${CMAKE_SOURCE_DIR}/cmake/softgl_exports.map -Wl,--no-undefined)
-set_target_properties(softgl PROPERTIES LINK_DEPENDS ${CMAKE_SOURCE_DIR}/cmake/softgl_exports.map)
+  -Wl,--version-script=${CMAKE_SOURCE_DIR}/cmake/softgl_exports.map -Wl,--no-undefined
+  ${SOFTGL_ALIASES})
+set_target_properties(softgl PROPERTIES
+  LINK_DEPENDS "${CMAKE_SOURCE_DIR}/cmake/softgl_exports.map;${SOFTGL_ALIASES}")
 
 # --- drop-in names: ELF filters on libsoftgl.so.0 ------------------------------
 function(softgl_filter target soversion)

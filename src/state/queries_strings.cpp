@@ -15,11 +15,30 @@ constexpr const char kRenderer[] = "softgl software rasterizer";
 // program that trusts the version would call them. Raise it with them.
 constexpr const char kVersion[] = "1.1 softgl 0.1.0";
 // Only extensions whose every command and token works on main, in the
-// alphabetical order of their names; add one when its feature lands.
+// alphabetical order of their names; add one when its feature lands. The
+// ctest check_extensions checks each one's commands against gl.xml.
 constexpr const char kExtensions[] =
-    "GL_ARB_multisample GL_ARB_occlusion_query GL_ARB_transpose_matrix "
-    "GL_ARB_vertex_buffer_object GL_EXT_draw_range_elements GL_EXT_multi_draw_arrays "
-    "GL_EXT_rescale_normal";
+    "GL_ARB_multisample "
+    "GL_ARB_occlusion_query "
+    "GL_ARB_point_parameters "
+    "GL_ARB_transpose_matrix "
+    "GL_ARB_vertex_buffer_object "
+    "GL_ARB_window_pos "
+    "GL_EXT_bgra "
+    "GL_EXT_blend_color "
+    "GL_EXT_blend_func_separate "
+    "GL_EXT_blend_minmax "
+    "GL_EXT_blend_subtract "
+    "GL_EXT_draw_range_elements "
+    "GL_EXT_fog_coord "
+    "GL_EXT_multi_draw_arrays "
+    "GL_EXT_packed_pixels "
+    "GL_EXT_point_parameters "
+    "GL_EXT_rescale_normal "
+    "GL_EXT_secondary_color "
+    "GL_EXT_separate_specular_color "
+    "GL_EXT_stencil_wrap "
+    "GL_NV_blend_square";
 
 const GLubyte* bytes(const char* s) {
   return reinterpret_cast<const GLubyte*>(s);

@@ -19,7 +19,7 @@ set_tests_properties(check_gl15_commands PROPERTIES LABELS "dropin;exports")
 # Every extension in GL_EXTENSIONS has its commands exported and reachable.
 add_test(NAME check_extensions
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_extensions.py
-          ${CMAKE_BINARY_DIR}/lib /usr/share/khronos-api/gl.xml)
+          ${CMAKE_BINARY_DIR}/lib ${SOFTGL_GL_XML})
 set_tests_properties(check_extensions PROPERTIES LABELS "dropin;exports")
 
 # Install into a scratch prefix and build a consumer with find_package and pkg-config.

@@ -16,16 +16,55 @@ static int has(const char* name) {
 
 int main(int argc, char** argv) {
   case_init(argc, argv, 8, 8);
-  static const char* const ext[] = {"GL_ARB_multisample",         "GL_ARB_occlusion_query",
-                                    "GL_ARB_transpose_matrix",    "GL_ARB_vertex_buffer_object",
-                                    "GL_EXT_draw_range_elements", "GL_EXT_multi_draw_arrays",
-                                    "GL_EXT_rescale_normal"};
+  static const char* const ext[] = {"GL_ARB_multisample",
+                                    "GL_ARB_occlusion_query",
+                                    "GL_ARB_point_parameters",
+                                    "GL_ARB_transpose_matrix",
+                                    "GL_ARB_vertex_buffer_object",
+                                    "GL_ARB_window_pos",
+                                    "GL_EXT_bgra",
+                                    "GL_EXT_blend_color",
+                                    "GL_EXT_blend_func_separate",
+                                    "GL_EXT_blend_minmax",
+                                    "GL_EXT_blend_subtract",
+                                    "GL_EXT_draw_range_elements",
+                                    "GL_EXT_fog_coord",
+                                    "GL_EXT_multi_draw_arrays",
+                                    "GL_EXT_packed_pixels",
+                                    "GL_EXT_point_parameters",
+                                    "GL_EXT_rescale_normal",
+                                    "GL_EXT_secondary_color",
+                                    "GL_EXT_separate_specular_color",
+                                    "GL_EXT_stencil_wrap",
+                                    "GL_NV_blend_square"};
   for (unsigned i = 0; i < sizeof ext / sizeof ext[0]; ++i) log_int(ext[i], has(ext[i]));
-  static const char* const procs[] = {
-      "glBindBufferARB",           "glBufferDataARB",           "glMapBufferARB",
-      "glGetBufferPointervARB",    "glGenQueriesARB",           "glGetQueryObjectuivARB",
-      "glLoadTransposeMatrixfARB", "glMultTransposeMatrixdARB", "glSampleCoverageARB",
-      "glDrawRangeElementsEXT",    "glMultiDrawArraysEXT",      "glMultiDrawElementsEXT"};
+  static const char* const procs[] = {"glBindBufferARB",
+                                      "glBufferDataARB",
+                                      "glMapBufferARB",
+                                      "glGetBufferPointervARB",
+                                      "glGenQueriesARB",
+                                      "glGetQueryObjectuivARB",
+                                      "glLoadTransposeMatrixfARB",
+                                      "glMultTransposeMatrixdARB",
+                                      "glSampleCoverageARB",
+                                      "glDrawRangeElementsEXT",
+                                      "glMultiDrawArraysEXT",
+                                      "glMultiDrawElementsEXT",
+                                      "glPointParameterfARB",
+                                      "glPointParameterfvEXT",
+                                      "glWindowPos2iARB",
+                                      "glWindowPos3fvARB",
+                                      "glBlendColorEXT",
+                                      "glBlendEquationEXT",
+                                      "glBlendFuncSeparateEXT",
+                                      "glFogCoordfEXT",
+                                      "glFogCoordPointerEXT",
+                                      "glSecondaryColor3ubEXT",
+                                      "glSecondaryColorPointerEXT",
+                                      "glActiveTextureARB",
+                                      "glClientActiveTextureARB",
+                                      "glMultiTexCoord2fARB",
+                                      "glTexImage3DEXT"};
   for (unsigned i = 0; i < sizeof procs / sizeof procs[0]; ++i)
     log_int(procs[i], OSMesaGetProcAddress(procs[i]) != NULL);
   return case_finish();

@@ -4,7 +4,9 @@
  * GL_LINEAR_MIPMAP_LINEAR, texcoords repeating 6 times (minified, lambda ~1.3),
  * GL_MODULATE with a white colour, slightly tilted so the quads are in perspective.
  *
- *   textured_quads [nicest|fastest] [frames]   prints: ms per frame (median of frames)
+ *   textured_quads [nicest|fastest] [frames] [trilinear|nearest] [quads (100)]
+ *   prints: ms per frame (median of frames). `nearest` samples GL_NEAREST with GL_REPEAT
+ *   (the cheapest sampler) instead of GL_LINEAR_MIPMAP_LINEAR.
  */
 #include <GL/gl.h>
 #include <GL/osmesa.h>
@@ -13,7 +15,7 @@
 #include <string.h>
 #include <time.h>
 
-enum { W = 640, H = 480, QUADS = 100 };
+enum { W = 640, H = 480 };
 
 static double now_ms(void) {
   struct timespec ts;
@@ -29,6 +31,8 @@ static int cmp(const void* a, const void* b) {
 int main(int argc, char** argv) {
   const int fastest = argc > 1 && strcmp(argv[1], "fastest") == 0;
   const int frames = argc > 2 ? atoi(argv[2]) : 5;
+  const int nearest = argc > 3 && strcmp(argv[3], "nearest") == 0;
+  const int quads = argc > 4 ? atoi(argv[4]) : 100; /* fewer for callgrind */
   OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
   static unsigned char buffer[W * H * 4];
   if (!ctx || !OSMesaMakeCurrent(ctx, buffer, GL_UNSIGNED_BYTE, W, H)) return 1;
@@ -44,8 +48,9 @@ int main(int argc, char** argv) {
       }
     glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA8, n, n, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
   }
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
+                  nearest ? GL_NEAREST : GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, nearest ? GL_NEAREST : GL_LINEAR);
   glEnable(GL_TEXTURE_2D);
   glHint(GL_PERSPECTIVE_CORRECTION_HINT, fastest ? GL_FASTEST : GL_NICEST);
   glMatrixMode(GL_PROJECTION);
@@ -58,7 +63,7 @@ int main(int argc, char** argv) {
     const double t0 = now_ms();
     glClear(GL_COLOR_BUFFER_BIT);
     glBegin(GL_QUADS);
-    for (int q = 0; q < QUADS; ++q) {
+    for (int q = 0; q < quads; ++q) {
       const float o = (float)q * 0.01f;
       glColor3f(1, 1, 1);
       glTexCoord2f(o, 0);

@@ -35,12 +35,21 @@ inline float sane(float u) {
   return std::clamp(u, -8388608.0f, 8388608.0f);
 }
 
+// floor() of a float within int range (every caller passes a sane() or clamped
+// value): the truncation, one less when it rounded up. Exact, and without the
+// libm call or rounding-mode sequence std::floor costs on baseline x86-64.
+inline float ffloor(float u) {
+  const float t = static_cast<float>(static_cast<int>(u));
+  return t > u ? t - 1.0f : t;
+}
+
 inline int ifloor(float u) {
-  return static_cast<int>(std::floor(u));
+  const int t = static_cast<int>(u);
+  return static_cast<float>(t) > u ? t - 1 : t;
 }
 
 inline float mirror(float s) {
-  const float f = std::floor(s);
+  const float f = ffloor(s);
   const float frac = s - f;
   return (static_cast<int64_t>(f) & 1) ? 1.0f - frac : frac;
 }
@@ -70,7 +79,7 @@ inline void wrapLinear(TexWrap w, float s, int n, float fn, int& i0, int& i1, fl
   switch (w) {
     case TexWrap::Repeat: {
       u = sane(s * fn) - 0.5f;
-      const float f = std::floor(u);
+      const float f = ffloor(u);
       a = u - f;
       i0 = static_cast<int>(f) % n;
       if (i0 < 0) i0 += n;
@@ -90,7 +99,7 @@ inline void wrapLinear(TexWrap w, float s, int n, float fn, int& i0, int& i1, fl
       u = std::clamp(mirror(sane(s)) * fn, 0.5f, fn - 0.5f) - 0.5f;
       break;
   }
-  const float f = std::floor(u);
+  const float f = ffloor(u);
   a = u - f;
   i0 = static_cast<int>(f);
   i1 = i0 + 1;
@@ -119,6 +128,16 @@ constexpr bool mayLeave() {
 struct Texel {
   float c[4];
 };
+
+// b / 255 for every byte, so a texel costs four loads instead of four
+// conversions and multiplies (the same values: each entry is b * (1/255)).
+struct ByteToUnit {
+  float v[256];
+  constexpr ByteToUnit() : v{} {
+    for (int b = 0; b < 256; ++b) v[b] = static_cast<float>(b) * (1.0f / 255.0f);
+  }
+};
+inline constexpr ByteToUnit kByteToUnit{};
 
 // Fetches texel (i, j, k) of a level: stored texels (border included), or the
 // border colour outside them. Depth texels go through the comparison.
@@ -175,9 +194,8 @@ inline void fetch(const SamplerPlan& p, const TexLevel& l, int i, int j, int k, 
     }
     out[0] = v;
   } else {
-    constexpr float k255 = 1.0f / 255.0f;
     const uint8_t* t = l.rgba + 4 * idx;
-    for (int c = 0; c < 4; ++c) out[c] = static_cast<float>(t[c]) * k255;
+    for (int c = 0; c < 4; ++c) out[c] = kByteToUnit.v[t[c]];
   }
 }
 
@@ -196,6 +214,21 @@ inline void sampleLevel(const SamplerPlan& p, const TexLevel& l, float s, float 
     float a = 0, bw = 0, g = 0;
     wrapLinear(modeOf<W>(p, 0), s, l.width, l.fw, i0, i1, a);
     if constexpr (Dims >= 2) wrapLinear(modeOf<W>(p, 1), t, l.height, l.fh, j0, j1, bw);
+    if constexpr (Dims == 2 && !Depth && !mayLeave<W>()) {
+      // Bilinear inside the stored image (the common case): the same weights
+      // and the same order of sums as the general loop below, four texels
+      // addressed once.
+      const int b = l.border;
+      const uint8_t* r0 = l.rgba + 4 * (static_cast<std::ptrdiff_t>(j0 + b) * l.stride + b);
+      const uint8_t* r1 = l.rgba + 4 * (static_cast<std::ptrdiff_t>(j1 + b) * l.stride + b);
+      const uint8_t *t00 = r0 + 4 * i0, *t10 = r0 + 4 * i1, *t01 = r1 + 4 * i0, *t11 = r1 + 4 * i1;
+      const float w00 = (1.0f - a) * (1.0f - bw), w10 = a * (1.0f - bw), w01 = (1.0f - a) * bw,
+                  w11 = a * bw;
+      const float* u = kByteToUnit.v;
+      for (int c = 0; c < 4; ++c)
+        out[c] = w00 * u[t00[c]] + w10 * u[t10[c]] + w01 * u[t01[c]] + w11 * u[t11[c]];
+      return;
+    }
     if constexpr (Dims >= 3) wrapLinear(modeOf<W>(p, 2), r, l.depth, l.fd, k0, k1, g);
     float acc[4] = {0, 0, 0, 0};
     float tx[4];
@@ -335,7 +368,7 @@ void sampleSpan(const SamplerPlan& p, Span& s, int unit) {
                                                        ct, cr, rRef, texel);
       } else {
         const float lc = std::min(lambda, 64.0f);
-        const int d1 = std::min(static_cast<int>(std::floor(lc)), last);
+        const int d1 = std::min(ifloor(lc), last);
         if (d1 >= last) {
           sampleLevel<Dims, W, Depth, linearWithin(Min)>(p, levels[static_cast<std::size_t>(last)],
                                                          cs, ct, cr, rRef, texel);
@@ -345,7 +378,7 @@ void sampleSpan(const SamplerPlan& p, Span& s, int unit) {
                                                          cs, ct, cr, rRef, texel);
           sampleLevel<Dims, W, Depth, linearWithin(Min)>(
               p, levels[static_cast<std::size_t>(d1 + 1)], cs, ct, cr, rRef, t2);
-          const float f = lc - std::floor(lc);
+          const float f = lc - ffloor(lc);
           for (int c = 0; c < N; ++c) texel[c] = (1.0f - f) * texel[c] + f * t2[c];
         }
       }

@@ -57,9 +57,13 @@ GLXContext create(DisplayInfo& info, const __GLXFBConfigRec& config, GLXContext 
   ctx->dpy = info.dpy;
   ctx->config = config;
   ctx->renderType = renderType;
-  // Display lists are shared as GLX specifies (one name space). Texture
-  // objects have no shareable store yet (state/texture_objects.hpp).
-  if (share) ctx->gl.lists.lists = share->gl.lists.lists;
+  // GLX 1.4 §3.3.7: display lists and texture objects are shared (and
+  // buffer objects, GL 1.5 appendix D).
+  if (share) {
+    ctx->gl.lists.lists = share->gl.lists.lists;
+    ctx->gl.texture.objects.names = share->gl.texture.objects.names;
+    ctx->gl.buffers.names = share->gl.buffers.names;
+  }
   registerContext(ctx);
   return ctx;
 }

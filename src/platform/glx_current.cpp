@@ -118,32 +118,34 @@ Bool makeCurrent(Display* dpy, GLXDrawable drawId, GLXDrawable readId, GLXContex
   }
   GlxDrawable* draw = drawableFor(*info, drawId, ctx, op);
   if (!draw) return False;
+  // GLX 1.4 §3.3.7: pixels are read from `read` (glReadPixels, glCopyPixels,
+  // glCopyTex*), everything else draws into `draw`.
   GlxDrawable* read = readId == drawId ? draw : drawableFor(*info, readId, ctx, op);
   if (!read) return False;
-  if (read != draw) {
-    // The GL state reads and draws one framebuffer: a separate read
-    // drawable is not implemented, and is refused rather than ignored.
-    coreError(*info, BadMatch, op, readId);
-    return False;
+  for (GlxDrawable* d : {draw, read}) {
+    if (d->destroyRequested) {
+      glxError(*info, GLXBadDrawable, op, d->id);
+      return False;
+    }
+    followWindowSize(*d);
+    if (!d->image && d->kind != GlxDrawable::Kind::Pbuffer) {
+      coreError(*info, BadAlloc, op, d->id);
+      return False;
+    }
   }
-  if (draw->destroyRequested) {
-    glxError(*info, GLXBadDrawable, op, drawId);
-    return False;
-  }
-  followWindowSize(*draw);
-  if (!draw->image && draw->kind != GlxDrawable::Kind::Pbuffer) {
-    coreError(*info, BadAlloc, op, drawId);
-    return False;
-  }
-  ++draw->currentCount;  // before releasing: the old binding may be the same drawable
+  // Before releasing: the old binding may hold the same drawables.
+  ++draw->currentCount;
+  if (read != draw) ++read->currentCount;
   releaseCurrent();
   ctx->current = true;
-  ctx->draw = ctx->read = draw;
+  ctx->draw = draw;
+  ctx->read = read;
   ctx->gl.onFlush = presentOnFlush;
   ctx->gl.flushOwner = ctx;
   tCurrent = {ctx, dpy, drawId, readId};
   softgl::state::setCurrentContext(&ctx->gl);
   softgl::state::bindFramebuffer(ctx->gl, &draw->framebuffer);
+  softgl::state::bindReadFramebuffer(ctx->gl, &read->framebuffer);
   return True;
 }
 

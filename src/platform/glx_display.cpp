@@ -69,8 +69,11 @@ bool withErrorsTrapped(Display* dpy, const std::function<bool()>& fn) {
 }
 
 void framebufferChanged(GlxDrawable& d) {
-  for (GLXContext ctx : contexts())
-    if (ctx->draw == &d) state::bindFramebuffer(ctx->gl, &d.framebuffer);
+  for (GLXContext ctx : contexts()) {
+    if (ctx->draw != &d) continue;
+    state::bindFramebuffer(ctx->gl, &d.framebuffer);
+    if (ctx->read && ctx->read != &d) state::bindReadFramebuffer(ctx->gl, &ctx->read->framebuffer);
+  }
 }
 
 std::recursive_mutex& glxMutex() {

@@ -80,8 +80,11 @@ OSMesaContext createContext(const ContextRequest& r, OSMesaContext share) {
   ctx->framebuffer.depth.bits = config.depthBits;
   ctx->framebuffer.stencil.bits = config.stencilBits;
   ctx->framebuffer.accum.bits = config.accumBits;
-  if (share) ctx->gl.lists.lists = share->gl.lists.lists;
-  if (share) ctx->gl.buffers.names = share->gl.buffers.names;  // buffer objects too (appendix D)
+  if (share) {  // display lists, texture objects and buffer objects (GL 1.5 appendix D)
+    ctx->gl.lists.lists = share->gl.lists.lists;
+    ctx->gl.texture.objects.names = share->gl.texture.objects.names;
+    ctx->gl.buffers.names = share->gl.buffers.names;
+  }
   return ctx;
 }
 

@@ -38,6 +38,9 @@ void accum(Context& ctx, GLenum op, float value) {
   raster::Framebuffer* fb = ctx.framebuffer;
   const int bits = fb ? fb->accum.bits : ctx.config.accumBits;
   if (bits <= 0) return ctx.setError(GL_INVALID_OPERATION);
+  // GLX 1.4 §3.3.7: accumulation is not allowed unless the read drawable is
+  // the draw drawable (Mesa: GL_INVALID_OPERATION too).
+  if (ctx.readFramebuffer && ctx.readFramebuffer != fb) return ctx.setError(GL_INVALID_OPERATION);
   if (!fb) return;
   raster::AccumRequest req;
   req.op = *o;

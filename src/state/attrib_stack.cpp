@@ -31,8 +31,9 @@ void restoreTextureBindings(Context& ctx, const AttribFrame& f) {
   for (size_t u = 0; u < f.textureBound.size(); ++u) {
     for (size_t t = 0; t < f.textureBound[u].size(); ++t) {
       std::shared_ptr<TextureObject> obj = f.textureBound[u][t];
-      const auto it = s.named.find(obj->name);
-      const bool alive = obj->name == 0 || (it != s.named.end() && it->second == obj);
+      const auto& named = s.names->named;
+      const auto it = named.find(obj->name);
+      const bool alive = obj->name == 0 || (it != named.end() && it->second == obj);
       if (!alive) obj = s.defaults[t];
       obj->params = f.textureParams[u][t];
       s.units[u].bound[t] = std::move(obj);

@@ -96,6 +96,9 @@ class Context {
   // --- drawing ---------------------------------------------------------------
   // The drawable, set by the platform layer at MakeCurrent. May be null.
   raster::Framebuffer* framebuffer = nullptr;
+  // The drawable pixels are read from (glReadPixels, glCopyPixels,
+  // glCopyTex*): GLX's read drawable; null: `framebuffer`.
+  raster::Framebuffer* readFramebuffer = nullptr;
   bool viewportInitialized = false;  // first MakeCurrent sets viewport/scissor
   // glFlush/glFinish hand finished drawing to the platform layer (GLX shows a
   // single-buffered drawable then). Set by the platform; null: nothing to do.
@@ -116,6 +119,13 @@ void validate(Context& ctx);
 // the framebuffer dirty. The first non-null bind sets the viewport and the
 // scissor box to the drawable's size, as GL specifies for a new context.
 void bindFramebuffer(Context& ctx, raster::Framebuffer* fb);
+// GLX's glXMakeContextCurrent with a read drawable other than the draw one
+// (null: read from the draw framebuffer). Call after bindFramebuffer.
+void bindReadFramebuffer(Context& ctx, raster::Framebuffer* fb);
+// The framebuffer reads come from (null when nothing is bound).
+inline raster::Framebuffer* readFramebufferOf(const Context& ctx) {
+  return ctx.readFramebuffer ? ctx.readFramebuffer : ctx.framebuffer;
+}
 
 // The calling thread's current context (null if none).
 Context* currentContext();

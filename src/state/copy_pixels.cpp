@@ -102,7 +102,7 @@ void copyPixels(Context& ctx, GLint x, GLint y, GLsizei width, GLsizei height, G
   if (rejectInsideBeginEnd(ctx)) return;
   if (width < 0 || height < 0) return ctx.setError(GL_INVALID_VALUE);
   raster::PixelRectKind kind = raster::PixelRectKind::Color;
-  const raster::Framebuffer* fb = ctx.framebuffer;
+  const raster::Framebuffer* fb = readFramebufferOf(ctx);  // the source
   switch (type) {
     case GL_COLOR:
       break;
@@ -120,8 +120,7 @@ void copyPixels(Context& ctx, GLint x, GLint y, GLsizei width, GLsizei height, G
       return ctx.setError(GL_INVALID_ENUM);
   }
   const RasterPosition& rp = ctx.pixel.rasterPos;
-  if (!rp.valid || width == 0 || height == 0 || !fb) return;
-  // The read buffer is the one colour buffer until back buffers exist.
+  if (!rp.valid || width == 0 || height == 0 || !fb || !ctx.framebuffer) return;
   FramebufferSource src(*fb, kind, x, y, width, height, ctx.pixel.transfer, fb->color.clampFloat);
   raster::PixelRectDraw d;
   d.kind = kind;

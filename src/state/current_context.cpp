@@ -12,6 +12,8 @@ Context* currentContext() {
 }
 void setCurrentContext(Context* ctx) {
   tCurrent = ctx;
+  // Shared texture objects may have changed while ctx was not current.
+  if (ctx && ctx->texture.objects.shared()) ctx->dirty |= kDirtyTexture;
 }
 
 Context::Context(const ContextConfig& cfg) : config(cfg) {

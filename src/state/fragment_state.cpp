@@ -161,9 +161,10 @@ void readBuffer(Context& ctx, GLenum mode) {
 }
 
 void syncReadBuffer(Context& ctx) {
-  if (!ctx.framebuffer) return;
+  raster::Framebuffer* fb = readFramebufferOf(ctx);
+  if (!fb) return;
   const GLenum m = ctx.colorBuffer.readBuffer;
-  ctx.framebuffer->readBack = m == GL_BACK || m == GL_BACK_LEFT;
+  fb->readBack = m == GL_BACK || m == GL_BACK_LEFT;
 }
 
 }  // namespace softgl::state

@@ -5,8 +5,14 @@
 
 namespace softgl::state {
 
+void bindReadFramebuffer(Context& ctx, raster::Framebuffer* fb) {
+  ctx.readFramebuffer = fb == ctx.framebuffer ? nullptr : fb;
+  syncReadBuffer(ctx);
+}
+
 void bindFramebuffer(Context& ctx, raster::Framebuffer* fb) {
   ctx.framebuffer = fb;
+  ctx.readFramebuffer = nullptr;
   ctx.dirty |= kDirtyFramebuffer;
   syncReadBuffer(ctx);
   if (!fb || ctx.viewportInitialized) return;

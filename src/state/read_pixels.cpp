@@ -19,7 +19,7 @@ using raster::PixelType;
 // GL_STENCIL_INDEX with GL_BITMAP: bit 0 of each stencil value, packed as a
 // bitmap.
 void readStencilBitmap(const Context& ctx, const raster::PixelRect& r, void* pixels) {
-  const raster::Framebuffer& fb = *ctx.framebuffer;
+  const raster::Framebuffer& fb = *readFramebufferOf(ctx);
   const std::size_t rowBytes = (static_cast<std::size_t>(r.width) + 7) / 8;
   std::vector<uint8_t> bits(rowBytes * static_cast<std::size_t>(r.height), 0);
   for (int j = 0; j < r.height; ++j) {
@@ -52,7 +52,7 @@ void readPixels(Context& ctx, GLint x, GLint y, GLsizei width, GLsizei height, G
   if (bitmap && *f != PixelFormat::Stencil) return ctx.setError(GL_INVALID_ENUM);
   if (t && raster::isPackedType(*t) && !packedFormatMatches(*f, *t))
     return ctx.setError(GL_INVALID_OPERATION);
-  const raster::Framebuffer* fb = ctx.framebuffer;
+  const raster::Framebuffer* fb = readFramebufferOf(ctx);
   const int depthBits = fb ? fb->depth.bits : ctx.config.depthBits;
   const int stencilBits = fb ? fb->stencil.bits : ctx.config.stencilBits;
   if (*f == PixelFormat::Depth && depthBits == 0) return ctx.setError(GL_INVALID_OPERATION);

@@ -30,7 +30,7 @@ bool copyRect(Context& ctx, TexImage& im, const InternalFormat& fmt, int x0, int
   l.alignment = 1;
   for (int j = 0; j < h; ++j) {
     const raster::PixelRect rect{x, y + j, w, 1};
-    raster::readPixels(*ctx.framebuffer, rect,
+    raster::readPixels(*readFramebufferOf(ctx), rect,
                        depth ? raster::PixelFormat::Depth : raster::PixelFormat::RGBA,
                        raster::PixelType::Float, l, true, buf.data(), &ctx.pixel.transfer);
     storeRow(im, fmt, x0, y0 + j, z0, w, buf.data());
@@ -40,8 +40,9 @@ bool copyRect(Context& ctx, TexImage& im, const InternalFormat& fmt, int x0, int
 
 // Depth texels need a depth buffer to copy from.
 bool sourceMissing(const Context& ctx, const InternalFormat& fmt) {
-  if (ctx.framebuffer == nullptr) return true;
-  return fmt.base == raster::TexBaseFormat::Depth && ctx.framebuffer->depth.bits == 0;
+  const raster::Framebuffer* fb = readFramebufferOf(ctx);
+  if (fb == nullptr) return true;
+  return fmt.base == raster::TexBaseFormat::Depth && fb->depth.bits == 0;
 }
 
 }  // namespace

@@ -21,8 +21,9 @@ std::shared_ptr<TextureObject> newObject(GLuint name, int target) {
 // The named object, or null for 0 and names that are not textures.
 TextureObject* namedObject(Context& ctx, GLuint name) {
   if (name == 0) return nullptr;
-  const auto it = ctx.texture.objects.named.find(name);
-  return it == ctx.texture.objects.named.end() ? nullptr : it->second.get();
+  const auto& named = ctx.texture.objects.names->named;
+  const auto it = named.find(name);
+  return it == named.end() ? nullptr : it->second.get();
 }
 
 }  // namespace
@@ -60,7 +61,7 @@ void genTextures(Context& ctx, GLsizei n, GLuint* names) {
   if (rejectInsideBeginEnd(ctx)) return;
   if (n < 0) return ctx.setError(GL_INVALID_VALUE);
   if (n == 0 || names == nullptr) return;
-  auto& named = ctx.texture.objects.named;
+  auto& named = ctx.texture.objects.names->named;
   // Unused names in increasing order, from one past the largest name in use.
   GLuint next = named.empty() ? 1 : named.rbegin()->first + 1;
   for (GLsizei i = 0; i < n; ++i) {
@@ -77,8 +78,9 @@ void deleteTextures(Context& ctx, GLsizei n, const GLuint* names) {
   TextureObjectState& s = ctx.texture.objects;
   for (GLsizei i = 0; i < n; ++i) {
     if (names[i] == 0) continue;
-    const auto it = s.named.find(names[i]);
-    if (it == s.named.end()) continue;
+    auto& named = s.names->named;
+    const auto it = named.find(names[i]);
+    if (it == named.end()) continue;
     // A deleted texture that is bound reverts to the default of its target
     // on every unit (§3.8.12).
     if (it->second) {
@@ -87,7 +89,7 @@ void deleteTextures(Context& ctx, GLsizei n, const GLuint* names) {
           if (u.bound[static_cast<size_t>(t)] == it->second)
             u.bound[static_cast<size_t>(t)] = s.defaults[static_cast<size_t>(t)];
     }
-    s.named.erase(it);
+    named.erase(it);
   }
   ctx.dirty |= kDirtyTexture;
 }
@@ -101,7 +103,7 @@ void bindTexture(Context& ctx, GLenum target, GLuint name) {
   if (name == 0) {
     obj = s.defaults[static_cast<size_t>(t)];
   } else {
-    std::shared_ptr<TextureObject>& slot = s.named[name];
+    std::shared_ptr<TextureObject>& slot = s.names->named[name];
     if (!slot) slot = newObject(name, t);
     // A name keeps the target it was first bound to.
     if (slot->target != t) return ctx.setError(GL_INVALID_OPERATION);
@@ -109,7 +111,8 @@ void bindTexture(Context& ctx, GLenum target, GLuint name) {
   }
   auto& bound =
       s.units[static_cast<size_t>(ctx.transform.activeTexture)].bound[static_cast<size_t>(t)];
-  if (bound == obj) return;
+  // Rebinding a shared object picks up what other contexts did to it.
+  if (bound == obj && !s.shared()) return;
   bound = std::move(obj);
   ctx.dirty |= kDirtyTexture;
 }

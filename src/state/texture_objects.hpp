@@ -64,12 +64,21 @@ struct TextureUnitBinding {
   std::array<bool, kTexTargetCount> enabled{};  // GL_TEXTURE_1D, _2D, _3D, _CUBE_MAP
 };
 
+// Named texture objects, shared between contexts that share display lists
+// (GLX 1.4 §3.3.7, OSMesaCreateContextExt's sharelist); a generated name that
+// was never bound maps to null. The default objects (name 0) are per context.
+struct TextureNamespace {
+  std::map<GLuint, std::shared_ptr<TextureObject>> named;
+};
+
 struct TextureObjectState {
   TextureObjectState();
   // The default (name 0) object of each target.
   std::array<std::shared_ptr<TextureObject>, kTexTargetCount> defaults{};
-  // Named objects; a generated name that was never bound maps to null.
-  std::map<GLuint, std::shared_ptr<TextureObject>> named;
+  std::shared_ptr<TextureNamespace> names = std::make_shared<TextureNamespace>();
+  // Another context may change the objects: this one re-validates its
+  // texture plans when it becomes current and when it rebinds an object.
+  bool shared() const { return names.use_count() > 1; }
   std::array<TextureUnitBinding, kMaxTextureUnits> units{};
   // GL_PROXY_TEXTURE_*: image state only, never texels.
   std::array<TextureObject, kTexTargetCount> proxies{};

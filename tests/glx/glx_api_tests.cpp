@@ -446,6 +446,115 @@ TEST_F(Glx, UseXFontListsAdvanceByTheGlyphWidths) {
   endWindow(c);
 }
 
+// GLX 1.4 §3.3.7: contexts created with a share list share texture objects
+// (and display lists); a context made current again sees what the other one
+// did to a shared object. A context without the share list has its own names.
+TEST_F(Glx, ShareListsShareTextureObjects) {
+  XVisualInfo* vi = chooseDoubleBuffered();
+  ASSERT_NE(vi, nullptr);
+  Window a = makeWindow(vi, 16, 16), b = makeWindow(vi, 16, 16);
+  GLXContext ca = glXCreateContext(dpy, vi, nullptr, True);
+  GLXContext cb = glXCreateContext(dpy, vi, ca, True);
+  GLXContext other = glXCreateContext(dpy, vi, nullptr, True);
+  ASSERT_NE(cb, nullptr);
+  auto texel = [](GLubyte red, GLubyte green, GLubyte blue) {
+    const GLubyte rgba[4] = {red, green, blue, 255};
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+  };
+  auto drawTextured = [] {
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glEnable(GL_TEXTURE_2D);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_QUADS);
+    glTexCoord2f(0.5f, 0.5f);
+    glVertex2f(-1, -1);
+    glVertex2f(1, -1);
+    glVertex2f(1, 1);
+    glVertex2f(-1, 1);
+    glEnd();
+  };
+  ASSERT_TRUE(glXMakeCurrent(dpy, a, ca));
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  texel(255, 0, 0);
+  drawTextured();
+  EXPECT_EQ(readPixel(GL_BACK, 4, 4), 0xff0000u);
+
+  ASSERT_TRUE(glXMakeCurrent(dpy, b, cb));
+  EXPECT_TRUE(glIsTexture(tex));
+  glBindTexture(GL_TEXTURE_2D, tex);
+  drawTextured();
+  EXPECT_EQ(readPixel(GL_BACK, 4, 4), 0xff0000u);
+  texel(0, 255, 0);  // cb redefines the shared image
+
+  ASSERT_TRUE(glXMakeCurrent(dpy, a, ca));
+  drawTextured();  // ca still has it bound
+  EXPECT_EQ(readPixel(GL_BACK, 4, 4), 0x00ff00u);
+  glDeleteTextures(1, &tex);
+  EXPECT_FALSE(glIsTexture(tex));
+
+  ASSERT_TRUE(glXMakeCurrent(dpy, b, cb));
+  EXPECT_FALSE(glIsTexture(tex));  // the name is gone for every sharer
+  drawTextured();                  // cb's binding keeps the object until unbound
+  EXPECT_EQ(readPixel(GL_BACK, 4, 4), 0x00ff00u);
+
+  ASSERT_TRUE(glXMakeCurrent(dpy, b, other));
+  GLuint mine = 0;
+  glGenTextures(1, &mine);
+  glBindTexture(GL_TEXTURE_2D, mine);
+  ASSERT_TRUE(glXMakeCurrent(dpy, a, ca));
+  EXPECT_FALSE(glIsTexture(mine));
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  glXMakeCurrent(dpy, None, nullptr);
+  for (GLXContext c : {ca, cb, other}) glXDestroyContext(dpy, c);
+  XFree(vi);
+}
+
+// glXMakeContextCurrent with a read drawable: glReadPixels, glCopyPixels
+// and glCopyTexImage read it, drawing goes to the draw drawable, and glAccum
+// is not allowed while they differ (GLX 1.4 §3.3.7).
+TEST_F(Glx, ReadDrawableIsWherePixelsComeFrom) {
+  int attribs[] = {GLX_RGBA, GLX_DOUBLEBUFFER, GLX_RED_SIZE, 1, GLX_ACCUM_RED_SIZE, 1, None};
+  XVisualInfo* vi = glXChooseVisual(dpy, DefaultScreen(dpy), attribs);
+  ASSERT_NE(vi, nullptr);
+  Window draw = makeWindow(vi, 16, 16), read = makeWindow(vi, 16, 16);
+  GLXContext ctx = glXCreateContext(dpy, vi, nullptr, True);
+  ASSERT_TRUE(glXMakeCurrent(dpy, read, ctx));
+  glClearColor(0.0f, 0.0f, 1.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+
+  ASSERT_TRUE(glXMakeContextCurrent(dpy, draw, read, ctx));
+  EXPECT_EQ(lastError(), 0);
+  EXPECT_EQ(glXGetCurrentDrawable(), draw);
+  EXPECT_EQ(glXGetCurrentReadDrawable(), read);
+  glClearColor(1.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);                    // into draw
+  EXPECT_EQ(readPixel(GL_BACK, 3, 3), 0x0000ffu);  // from read
+  glRasterPos2f(-1.0f, -1.0f);
+  glCopyPixels(0, 0, 8, 16, GL_COLOR);  // read's left half onto draw's
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 4, 4, 0);
+  GLubyte texels[4 * 4 * 4] = {};
+  glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  EXPECT_EQ(texels[0], 0);
+  EXPECT_EQ(texels[2], 255);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  glAccum(GL_LOAD, 1.0f);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+
+  ASSERT_TRUE(glXMakeCurrent(dpy, draw, ctx));
+  EXPECT_EQ(readPixel(GL_BACK, 3, 3), 0x0000ffu);   // copied
+  EXPECT_EQ(readPixel(GL_BACK, 12, 3), 0xff0000u);  // cleared
+  glAccum(GL_LOAD, 1.0f);
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  glXMakeCurrent(dpy, None, nullptr);
+  glXDestroyContext(dpy, ctx);
+  XFree(vi);
+}
+
 TEST_F(Glx, SingleBufferedShowsOnFlush) {
   int attribs[] = {GLX_RGBA, GLX_RED_SIZE, 1, None};
   XVisualInfo* vi = glXChooseVisual(dpy, DefaultScreen(dpy), attribs);

@@ -105,13 +105,20 @@ TEST(PlatformOSMesaContext, AttribsRefuseWhatWeCannotProvide) {
     EXPECT_EQ(OSMesaCreateContextAttribs(a.data(), nullptr), nullptr) << a[0];
 }
 
-TEST(PlatformOSMesaContext, ShareListSharesTheDisplayListTable) {
+TEST(PlatformOSMesaContext, ShareListSharesListsTexturesAndBuffers) {
   OSMesaContext a = OSMesaCreateContext(OSMESA_RGBA, nullptr);
   OSMesaContext b = OSMesaCreateContext(OSMESA_RGBA, a);
   OSMesaContext c = OSMesaCreateContext(OSMESA_RGBA, nullptr);
   ASSERT_TRUE(a && b && c);
   EXPECT_EQ(a->gl.lists.lists, b->gl.lists.lists);
   EXPECT_NE(a->gl.lists.lists, c->gl.lists.lists);
+  EXPECT_EQ(a->gl.texture.objects.names, b->gl.texture.objects.names);
+  EXPECT_NE(a->gl.texture.objects.names, c->gl.texture.objects.names);
+  EXPECT_EQ(a->gl.buffers.names, b->gl.buffers.names);
+  // The default textures (name 0) stay per context.
+  EXPECT_NE(a->gl.texture.objects.defaults[0], b->gl.texture.objects.defaults[0]);
+  EXPECT_TRUE(a->gl.texture.objects.shared());
+  EXPECT_FALSE(c->gl.texture.objects.shared());
   OSMesaDestroyContext(a);  // b keeps the table alive
   EXPECT_EQ(b->gl.lists.lists.use_count(), 1);
   OSMesaDestroyContext(b);

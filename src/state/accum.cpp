@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "raster/accum.hpp"
+#include "state/feedback.hpp"
 #include "state/fragment_ops.hpp"
 #include "state/gl_checks.hpp"
 #include "state/validate.hpp"
@@ -41,7 +42,7 @@ void accum(Context& ctx, GLenum op, float value) {
   // GLX 1.4 §3.3.7: accumulation is not allowed unless the read drawable is
   // the draw drawable (Mesa: GL_INVALID_OPERATION too).
   if (ctx.readFramebuffer && ctx.readFramebuffer != fb) return ctx.setError(GL_INVALID_OPERATION);
-  if (!fb) return;
+  if (!fb || !rendersFragments(ctx)) return;  // no buffer changes while selecting (§5.2, §5.3)
   raster::AccumRequest req;
   req.op = *o;
   req.value = std::isnan(value) ? 0.0f : value;

@@ -34,7 +34,9 @@ void bitmap(Context& ctx, GLsizei width, GLsizei height, GLfloat xorig, GLfloat 
   if (image.outOfMemory) return ctx.setError(GL_OUT_OF_MEMORY);
   RasterPosition& rp = ctx.pixel.rasterPos;
   if (!rp.valid) return;
-  if (width > 0 && height > 0 && image.data && ctx.framebuffer) {
+  const bool draw =
+      drawsPixelRect(ctx, GL_BITMAP_TOKEN);  // the raster position moves in every mode
+  if (draw && width > 0 && height > 0 && image.data && ctx.framebuffer) {
     raster::PixelRectDraw d;
     d.kind = raster::PixelRectKind::Constant;
     // The lower left corner is the pixel floor(raster position - origin).

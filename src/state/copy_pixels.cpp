@@ -120,7 +120,8 @@ void copyPixels(Context& ctx, GLint x, GLint y, GLsizei width, GLsizei height, G
       return ctx.setError(GL_INVALID_ENUM);
   }
   const RasterPosition& rp = ctx.pixel.rasterPos;
-  if (!rp.valid || width == 0 || height == 0 || !fb || !ctx.framebuffer) return;
+  if (!rp.valid || !drawsPixelRect(ctx, GL_COPY_PIXEL_TOKEN)) return;
+  if (width == 0 || height == 0 || !fb || !ctx.framebuffer) return;
   FramebufferSource src(*fb, kind, x, y, width, height, ctx.pixel.transfer, fb->color.clampFloat);
   raster::PixelRectDraw d;
   d.kind = kind;

@@ -113,7 +113,8 @@ void drawPixels(Context& ctx, GLsizei width, GLsizei height, GLenum format, GLen
   if (image.outOfMemory) return ctx.setError(GL_OUT_OF_MEMORY);
   // An invalid raster position makes the command a no-op, not an error.
   const RasterPosition& rp = ctx.pixel.rasterPos;
-  if (!rp.valid || width == 0 || height == 0 || !image.data || !ctx.framebuffer) return;
+  if (!rp.valid || !drawsPixelRect(ctx, GL_DRAW_PIXEL_TOKEN)) return;
+  if (width == 0 || height == 0 || !image.data || !ctx.framebuffer) return;
 
   const Groups g = colorIndex                   ? Groups::ColorIndex
                    : *f == PixelFormat::Depth   ? Groups::Depth

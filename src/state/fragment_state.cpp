@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "state/feedback.hpp"
 #include "state/gl_checks.hpp"
 #include "state/validate.hpp"
 
@@ -79,7 +80,8 @@ void clear(Context& ctx, GLbitfield mask) {
       GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
   if (mask & ~kAll) return ctx.setError(GL_INVALID_VALUE);
   raster::Framebuffer* fb = ctx.framebuffer;
-  if (!fb) return;
+  // Selection and feedback leave the framebuffer unchanged (GL 1.5 §5.2, §5.3).
+  if (!fb || !rendersFragments(ctx)) return;
   raster::ClearRequest req;
   // Buffers the drawable lacks are silently not cleared, as GL specifies.
   req.drawBuffers = drawBuffersOf(ctx);

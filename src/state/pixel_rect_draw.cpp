@@ -1,5 +1,7 @@
 #include "state/pixel_rect_draw.hpp"
 
+#include "state/feedback.hpp"
+
 namespace softgl::state {
 
 raster::Vertex rasterFragment(const RasterPosition& rp) {
@@ -15,6 +17,15 @@ raster::Vertex rasterFragment(const RasterPosition& rp) {
     for (std::size_t k = 0; k < 4; ++k)
       v.v[static_cast<std::size_t>(raster::kTexCoord0) + 4 * u + k] = rp.texcoord[u][k];
   return v;
+}
+
+bool drawsPixelRect(Context& ctx, GLenum token) {
+  if (rendersFragments(ctx)) return true;
+  const RasterPosition& rp = ctx.pixel.rasterPos;
+  raster::Vertex v = rasterFragment(rp);
+  v.invW = 1.0f / rp.window[3];  // GL_4D_COLOR_TEXTURE reports the raster position's clip w
+  feedbackPixelToken(ctx, token, v);
+  return false;
 }
 
 void clampColors(float* rgba, std::size_t pixels) {

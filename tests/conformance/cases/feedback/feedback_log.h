@@ -27,6 +27,18 @@ static void log_feedback(GLint n, const GLfloat* buf, int vsize) {
         name = "GL_LINE_RESET_TOKEN";
         len = 1 + 2 * vsize;
         break;
+      case GL_BITMAP_TOKEN:
+        name = "GL_BITMAP_TOKEN";
+        len = 1 + vsize;
+        break;
+      case GL_DRAW_PIXEL_TOKEN:
+        name = "GL_DRAW_PIXEL_TOKEN";
+        len = 1 + vsize;
+        break;
+      case GL_COPY_PIXEL_TOKEN:
+        name = "GL_COPY_PIXEL_TOKEN";
+        len = 1 + vsize;
+        break;
       case GL_PASS_THROUGH_TOKEN:
         name = "GL_PASS_THROUGH_TOKEN";
         len = 2;

@@ -133,7 +133,11 @@ FragmentChain buildFragmentChain(const FragmentPlan& frag, const Framebuffer& fb
   if (opts.polygonStipple) chain.add(&polygonStippleStage);
   if (frag.texture.liveUnits) appendTextureStages(chain, frag.texture);
   if (frag.colorSum) chain.add(&colorSumStage);
-  if (ops.fog.enabled) chain.add(fogStageFor(ops.fog));
+  if (ops.fog.enabled) {
+    FogStagePlan fog = ops.fog;
+    fog.perVertex = fog.perVertex && !opts.fogFromCoordinate;
+    chain.add(fogStageFor(fog));
+  }
   if (opts.coverage) chain.add(coverageStage());
   if (ops.alpha.enabled) chain.add(alphaTestStageFor(ops.alpha.func));
   const bool stencil = chainNeedsStencil(frag, fb);

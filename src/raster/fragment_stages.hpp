@@ -10,6 +10,9 @@ namespace softgl::raster {
 struct ChainOptions {
   bool polygonStipple = false;  // only for polygons
   bool coverage = false;        // smooth primitives: alpha times Span::coverage
+  // Pixel rectangles carry the raster distance in kFog even under per-vertex
+  // fog (GL_FOG_HINT FASTEST): their fog factor is computed per fragment.
+  bool fogFromCoordinate = false;
 };
 
 // Appends the stages, in GL order (see fragment_stages.cpp); the first colour

@@ -34,7 +34,8 @@ void Rasterizer::begin(const PrimitivePlan& prim, const FragmentPlan& frag, Fram
   lineChain_ = buildFragmentChain(frag, fb, {.polygonStipple = false, .coverage = prim.lineSmooth});
   pointChain_ =
       buildFragmentChain(frag, fb, {.polygonStipple = false, .coverage = prim.pointSmooth});
-  otherChain_ = buildFragmentChain(frag, fb, {.polygonStipple = false, .coverage = false});
+  otherChain_ = buildFragmentChain(
+      frag, fb, {.polygonStipple = false, .coverage = false, .fogFromCoordinate = true});
   needZ_ = chainNeedsDepth(frag, fb);
   depthMax_ = fb.depth.maxValue();
   varyings_ = std::clamp(prim.varyingCount, 4, static_cast<int>(kVaryingCount));

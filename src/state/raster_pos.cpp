@@ -5,6 +5,7 @@
 #include "pipeline/lighting.hpp"
 #include "pipeline/shaded_point.hpp"
 #include "pipeline/shaded_vertices.hpp"
+#include "state/feedback.hpp"
 #include "state/gl_checks.hpp"
 
 namespace softgl::state {
@@ -50,11 +51,12 @@ void rasterPos(Context& ctx, float x, float y, float z, float w) {
     v.z = static_cast<float>(0.5 * (vp.depthNear + vp.depthFar));
   }
   rp.window = {v.x, v.y, v.z, static_cast<float>(p.clip.w)};
-  // The eye distance (GL 1.5 §2.13). With GL_FOG_COORDINATE_SOURCE =
-  // GL_FOG_COORDINATE it is the current fog coordinate (GL 1.4); that source
-  // comes with fog (fragment ops), and is not yet applied here.
-  rp.distance =
-      static_cast<float>(std::sqrt(p.eye.x * p.eye.x + p.eye.y * p.eye.y + p.eye.z * p.eye.z));
+  // The eye distance, or with GL_FOG_COORDINATE_SOURCE = GL_FOG_COORDINATE
+  // the current fog coordinate (GL 1.5 §2.13).
+  rp.distance = ctx.fragmentOps.fog.coordSource == GL_FOG_COORDINATE
+                    ? cur.fogCoord
+                    : static_cast<float>(
+                          std::sqrt(p.eye.x * p.eye.x + p.eye.y * p.eye.y + p.eye.z * p.eye.z));
   rp.color = {v.v[raster::kColorR], v.v[raster::kColorG], v.v[raster::kColorB],
               v.v[raster::kColorA]};
   if (ctx.lighting.enabled) {
@@ -68,6 +70,8 @@ void rasterPos(Context& ctx, float x, float y, float z, float w) {
   for (std::size_t u = 0; u < rp.texcoord.size(); ++u)
     for (std::size_t k = 0; k < 4; ++k)
       rp.texcoord[u][k] = v.v[static_cast<std::size_t>(raster::kTexCoord0) + 4 * u + k];
+  // A valid raster position is a selection hit at its window z (GL 1.5 §5.2).
+  selectRasterPosHit(ctx, rp.window[2]);
 }
 
 void windowPos(Context& ctx, float x, float y, float z) {
@@ -78,11 +82,15 @@ void windowPos(Context& ctx, float x, float y, float z) {
   const double n = ctx.viewport.depthNear, f = ctx.viewport.depthFar;
   rp.window = {x, y, static_cast<float>(n + zc * (f - n)), 1.0f};
   rp.valid = true;
-  rp.distance = 0.0f;  // the current fog coordinate with GL_FOG_COORDINATE source (fog, not yet)
+  // GL 1.5 §2.13: the fog coordinate with GL_FOG_COORDINATE source, else 0.
+  rp.distance = ctx.fragmentOps.fog.coordSource == GL_FOG_COORDINATE ? cur.fogCoord : 0.0f;
   rp.color = clamped(cur.color);
   rp.secondaryColor = clamped(cur.secondaryColor);
   for (std::size_t u = 0; u < rp.texcoord.size(); ++u)
     for (std::size_t k = 0; k < 4; ++k) rp.texcoord[u][k] = cur.texcoord[u][static_cast<int>(k)];
+  // glWindowPos sets the same always-valid raster position (§2.13), so it
+  // is a hit like glRasterPos (Mesa agrees).
+  selectRasterPosHit(ctx, rp.window[2]);
 }
 
 }  // namespace softgl::state

@@ -1,11 +1,13 @@
 #include "state/read_pixels.hpp"
 
+#include <algorithm>
+#include <array>
 #include <optional>
-#include <vector>
 
 #include <GL/glext.h>
 
 #include "raster/pixel_pack.hpp"
+#include "raster/pixel_transfer.hpp"
 #include "state/gl_checks.hpp"
 #include "state/pixel_formats.hpp"
 
@@ -16,25 +18,42 @@ namespace {
 using raster::PixelFormat;
 using raster::PixelType;
 
-// GL_STENCIL_INDEX with GL_BITMAP: bit 0 of each stencil value, packed as a
-// bitmap.
+// GL_STENCIL_INDEX with GL_BITMAP (GL 1.5 §4.3.2): each stencil index goes
+// through the index shift and offset and GL_PIXEL_MAP_S_TO_S, then its bit 0
+// is packed. Rows go in chunks, so memory does not follow the width.
 void readStencilBitmap(const Context& ctx, const raster::PixelRect& r, void* pixels) {
   const raster::Framebuffer& fb = *readFramebufferOf(ctx);
-  const std::size_t rowBytes = (static_cast<std::size_t>(r.width) + 7) / 8;
-  std::vector<uint8_t> bits(rowBytes * static_cast<std::size_t>(r.height), 0);
+  constexpr int kChunk = 1024;
+  std::array<uint32_t, kChunk> index{};
+  std::array<uint8_t, kChunk / 8> bits{};
+  const raster::PackLayout layout = packLayout(ctx.pixelStore.pack);
+  raster::PackLayout at = layout;
+  at.rowLength = layout.rowLength > 0 ? layout.rowLength : r.width;  // the rectangle's stride
   for (int j = 0; j < r.height; ++j) {
-    for (int i = 0; i < r.width; ++i) {
-      const int x = r.x + i, y = r.y + j;
-      if (x < 0 || y < 0 || x >= fb.width() || y >= fb.height()) continue;
-      const std::size_t at = static_cast<std::size_t>(y) * static_cast<std::size_t>(fb.width()) +
-                             static_cast<std::size_t>(x);
-      if (at < fb.stencil.values.size() && (fb.stencil.values[at] & 1u))
-        bits[static_cast<std::size_t>(j) * rowBytes + static_cast<std::size_t>(i) / 8] |=
-            static_cast<uint8_t>(0x80u >> (i & 7));
+    const int64_t y = int64_t{r.y} + j;
+    at.skipRows = layout.skipRows + j;
+    for (int i0 = 0; i0 < r.width; i0 += kChunk) {
+      const int n = std::min(kChunk, r.width - i0);
+      for (int i = 0; i < n; ++i) {
+        const int64_t x = int64_t{r.x} + i0 + i;
+        const bool inside = x >= 0 && y >= 0 && x < fb.width() && y < fb.height();
+        const std::size_t f =
+            inside ? static_cast<std::size_t>(y) * static_cast<std::size_t>(fb.width()) +
+                         static_cast<std::size_t>(x)
+                   : 0;
+        // GL leaves pixels outside the window undefined; they read as 0.
+        index[static_cast<std::size_t>(i)] =
+            inside && f < fb.stencil.values.size() ? fb.stencil.values[f] : 0u;
+      }
+      raster::transferIndex(ctx.pixel.transfer, true, index.data(), static_cast<std::size_t>(n));
+      bits.fill(0);
+      for (int i = 0; i < n; ++i)
+        if (index[static_cast<std::size_t>(i)] & 1u)
+          bits[static_cast<std::size_t>(i) / 8] |= static_cast<uint8_t>(0x80u >> (i & 7));
+      at.skipPixels = layout.skipPixels + i0;
+      raster::packBitmap(bits.data(), n, 1, bits.size(), at, static_cast<uint8_t*>(pixels));
     }
   }
-  raster::packBitmap(bits.data(), r.width, r.height, rowBytes, packLayout(ctx.pixelStore.pack),
-                     static_cast<uint8_t*>(pixels));
 }
 
 }  // namespace

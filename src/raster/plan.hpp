@@ -36,7 +36,8 @@ struct PrimitivePlan {
   bool pointSizePerVertex = false;  // distance attenuation: use Vertex::pointSize
   // Antialiased (coverage) rasterization of points, lines, polygons (GL 1.5 §3.3.2, 3.4.3).
   bool pointSmooth = false, lineSmooth = false, polygonSmooth = false;
-  float lineWidth = 1;  // already clamped to the supported range
+  bool polygonSmoothExact = true;  // GL_POLYGON_SMOOTH_HINT: exact areas, or separable (FASTEST)
+  float lineWidth = 1;             // already clamped to the supported range
   bool lineStipple = false;
   int lineStippleFactor = 1;  // 1..256
   uint16_t lineStipplePattern = 0xFFFF;

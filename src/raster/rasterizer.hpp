@@ -66,6 +66,7 @@ class Rasterizer {
   void runSpan(const FragmentChain& chain);
   void smoothPoint(const Vertex& p, float size, float depthOffset);
   void smoothLine(const Vertex& a, const Vertex& b, float depthOffset);
+  void smoothTriangle(const Vertex& a, const Vertex& b, const Vertex& c, float depthOffset);
   void setTriangleDerivatives(const TrianglePlane* vp, const TrianglePlane& qp, bool persp, int nv);
 };
 

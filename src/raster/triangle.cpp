@@ -7,6 +7,7 @@
 #include "raster/framebuffer_access.hpp"
 #include "raster/guard_band_clip.hpp"
 #include "raster/rasterizer.hpp"
+#include "raster/triangle_planes.hpp"
 #include "raster/triangle_setup.hpp"
 
 namespace softgl::raster {
@@ -59,6 +60,7 @@ void Rasterizer::triangle(const Vertex& a, const Vertex& b, const Vertex& c, flo
     for (int i = 1; i + 1 < n; ++i) triangle(first, poly[i], poly[i + 1], depthOffset);
     return;
   }
+  if (prim_.polygonSmooth) return smoothTriangle(a, b, c, depthOffset);
   TriangleCoverage cov;
   if (!cov.setup(a, b, c, clip_)) return;
   const Vertex& v0 = a;
@@ -66,69 +68,95 @@ void Rasterizer::triangle(const Vertex& a, const Vertex& b, const Vertex& c, flo
   const Vertex& v2 = cov.swapped ? b : c;
 
   constexpr double kUnit = 1.0 / kSubpixelOne;
-  const double x0 = static_cast<double>(cov.X[0]) * kUnit,
-               y0 = static_cast<double>(cov.Y[0]) * kUnit;
-  PlaneSolver ps{};
-  ps.e1x = static_cast<double>(cov.X[1] - cov.X[0]) * kUnit;
-  ps.e1y = static_cast<double>(cov.Y[1] - cov.Y[0]) * kUnit;
-  ps.e2x = static_cast<double>(cov.X[2] - cov.X[0]) * kUnit;
-  ps.e2y = static_cast<double>(cov.Y[2] - cov.Y[0]) * kUnit;
-  ps.invDet = 1.0 / (ps.e1x * ps.e2y - ps.e2x * ps.e1y);
-
-  // z is linear in window space (GL 1.5 §3.5.1), the offset added per fragment.
-  const Plane zp = ps.solve(v0.z, v1.z, v2.z);
-  const int nv = varyings_;
-  // Flat shading holds the colours (GL 1.5 §2.14.7); fog and texture
-  // coordinates are still interpolated.
-  const int nFlat = prim_.flatShade ? std::min(nv, static_cast<int>(kFog)) : 0;
-  const bool persp = prim_.perspective;
-  Plane vp[kVaryingCount];
-  Plane qp;
-  if (persp) {
-    qp = ps.solve(v0.invW, v1.invW, v2.invW);
-    for (int k = nFlat; k < nv; ++k)
-      vp[k] = ps.solve(double{v0.v[k]} * double{v0.invW}, double{v1.v[k]} * double{v1.invW},
-                       double{v2.v[k]} * double{v2.invW});
-  } else {
-    for (int k = nFlat; k < nv; ++k) vp[k] = ps.solve(v0.v[k], v1.v[k], v2.v[k]);
+  std::array<double, 3> x{}, y{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    x[i] = static_cast<double>(cov.X[i]) * kUnit;
+    y[i] = static_cast<double>(cov.Y[i]) * kUnit;
   }
-  const bool interpolateAny = nFlat < nv;
-  if (texLive_) setTriangleDerivatives(vp, qp, persp, nv);
+  TrianglePlanes p;
+  setupTrianglePlanes(v0, v1, v2, x, y, a, varyings_, prim_.flatShade, prim_.perspective, p);
+  if (texLive_) setTriangleDerivatives(p.v.data(), p.q, p.perspective, p.varyings);
 
   Span& s = span_;
-  const FragmentChain& chain = polygonChain_;
-  for (int y = cov.yMin; y <= cov.yMax; ++y) {
+  for (int row = cov.yMin; row <= cov.yMax; ++row) {
     int xl = 0, xr = 0;
-    if (!cov.row(y, xl, xr)) continue;
-    const double oy = y + 0.5 - y0;
+    if (!cov.row(row, xl, xr)) continue;
     for (int xs = xl; xs <= xr; xs += Span::kMax) {
-      const int n = std::min(Span::kMax, xr - xs + 1);
-      const double ox = xs + 0.5 - x0;
       s.x = xs;
-      s.y = y;
-      s.count = n;
-      std::memset(s.live, 1, static_cast<std::size_t>(n));
-      if (needZ_) {
-        const double zs = zp.at(ox, oy) + double{depthOffset};
-        for (int i = 0; i < n; ++i) s.z[i] = quantizeDepth(zs + i * zp.dx, depthMax_);
-      }
-      for (int k = 0; k < nFlat; ++k) std::fill_n(s.var[k], n, a.v[k]);
-      if (interpolateAny && persp) {
-        const auto qs = static_cast<float>(qp.at(ox, oy)), dq = static_cast<float>(qp.dx);
-        for (int i = 0; i < n; ++i) s.w[i] = 1.0f / (qs + static_cast<float>(i) * dq);
-        for (int k = nFlat; k < nv; ++k) {
-          const auto fs = static_cast<float>(vp[k].at(ox, oy)), df = static_cast<float>(vp[k].dx);
-          float* out = s.var[k];
-          for (int i = 0; i < n; ++i) out[i] = (fs + static_cast<float>(i) * df) * s.w[i];
-        }
-      } else if (interpolateAny) {
-        for (int k = nFlat; k < nv; ++k) {
-          const auto fs = static_cast<float>(vp[k].at(ox, oy)), df = static_cast<float>(vp[k].dx);
-          float* out = s.var[k];
-          for (int i = 0; i < n; ++i) out[i] = fs + static_cast<float>(i) * df;
-        }
-      }
-      runSpan(chain);
+      s.y = row;
+      s.count = std::min(Span::kMax, xr - xs + 1);
+      std::memset(s.live, 1, static_cast<std::size_t>(s.count));
+      fillTriangleSpan(p, s, needZ_, depthMax_, double{depthOffset}, false);
+      runSpan(polygonChain_);
+    }
+  }
+}
+
+void setupTrianglePlanes(const Vertex& v0, const Vertex& v1, const Vertex& v2,
+                         const std::array<double, 3>& x, const std::array<double, 3>& y,
+                         const Vertex& flatFrom, int varyings, bool flatShade, bool perspective,
+                         TrianglePlanes& p) {
+  PlaneSolver ps{};
+  ps.e1x = x[1] - x[0];
+  ps.e1y = y[1] - y[0];
+  ps.e2x = x[2] - x[0];
+  ps.e2y = y[2] - y[0];
+  ps.invDet = 1.0 / (ps.e1x * ps.e2y - ps.e2x * ps.e1y);
+  p.x0 = x[0];
+  p.y0 = y[0];
+  // z is linear in window space (GL 1.5 §3.5.1), the offset added per fragment.
+  p.z = ps.solve(v0.z, v1.z, v2.z);
+  p.varyings = varyings;
+  // Flat shading holds the colours (GL 1.5 §2.14.7); fog and texture
+  // coordinates are still interpolated.
+  p.flat = flatShade ? std::min(varyings, static_cast<int>(kFog)) : 0;
+  for (int k = 0; k < p.flat; ++k) p.flatValues[static_cast<std::size_t>(k)] = flatFrom.v[k];
+  p.perspective = perspective;
+  p.qMin = std::min({v0.invW, v1.invW, v2.invW});
+  p.qMax = std::max({v0.invW, v1.invW, v2.invW});
+  if (perspective) {
+    p.q = ps.solve(v0.invW, v1.invW, v2.invW);
+    for (int k = p.flat; k < varyings; ++k)
+      p.v[static_cast<std::size_t>(k)] =
+          ps.solve(double{v0.v[k]} * double{v0.invW}, double{v1.v[k]} * double{v1.invW},
+                   double{v2.v[k]} * double{v2.invW});
+  } else {
+    for (int k = p.flat; k < varyings; ++k)
+      p.v[static_cast<std::size_t>(k)] = ps.solve(v0.v[k], v1.v[k], v2.v[k]);
+  }
+}
+
+void fillTriangleSpan(const TrianglePlanes& p, Span& s, bool needZ, uint32_t depthMax,
+                      double depthOffset, bool clampQ) {
+  const int n = s.count;
+  const double ox = s.x + 0.5 - p.x0, oy = s.y + 0.5 - p.y0;
+  if (needZ) {
+    const double zs = p.z.at(ox, oy) + depthOffset;
+    for (int i = 0; i < n; ++i) s.z[i] = quantizeDepth(zs + i * p.z.dx, depthMax);
+  }
+  for (int k = 0; k < p.flat; ++k)
+    std::fill_n(s.var[k], n, p.flatValues[static_cast<std::size_t>(k)]);
+  if (p.flat >= p.varyings) return;
+  if (p.perspective) {
+    const auto qs = static_cast<float>(p.q.at(ox, oy)), dq = static_cast<float>(p.q.dx);
+    if (clampQ) {
+      for (int i = 0; i < n; ++i)
+        s.w[i] = 1.0f / std::clamp(qs + static_cast<float>(i) * dq, p.qMin, p.qMax);
+    } else {
+      for (int i = 0; i < n; ++i) s.w[i] = 1.0f / (qs + static_cast<float>(i) * dq);
+    }
+    for (int k = p.flat; k < p.varyings; ++k) {
+      const TrianglePlane& f = p.v[static_cast<std::size_t>(k)];
+      const auto fs = static_cast<float>(f.at(ox, oy)), df = static_cast<float>(f.dx);
+      float* out = s.var[k];
+      for (int i = 0; i < n; ++i) out[i] = (fs + static_cast<float>(i) * df) * s.w[i];
+    }
+  } else {
+    for (int k = p.flat; k < p.varyings; ++k) {
+      const TrianglePlane& f = p.v[static_cast<std::size_t>(k)];
+      const auto fs = static_cast<float>(f.at(ox, oy)), df = static_cast<float>(f.dx);
+      float* out = s.var[k];
+      for (int i = 0; i < n; ++i) out[i] = fs + static_cast<float>(i) * df;
     }
   }
 }

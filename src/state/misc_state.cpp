@@ -22,6 +22,7 @@ void hint(Context& ctx, GLenum target, GLenum mode) {
       return;
     case GL_POLYGON_SMOOTH_HINT:
       h.polygonSmooth = mode;
+      ctx.dirty |= kDirtyPrimitive;  // chooses exact or separable coverage
       return;
     case GL_FOG_HINT:  // chooses per-vertex or per-fragment fog
       h.fog = mode;

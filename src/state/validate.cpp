@@ -154,7 +154,8 @@ void buildPrimitive(Context& ctx, pipeline::VertexPlan& vp, raster::PrimitivePla
   pp.pointSizePerVertex = vp.pointAttenuation;
   pp.pointSmooth = ctx.point.smooth;
   pp.lineSmooth = ctx.line.smooth;
-  pp.polygonSmooth = false;  // GL_POLYGON_SMOOTH is stored only: no coverage for polygons yet
+  pp.polygonSmooth = poly.smooth;
+  pp.polygonSmoothExact = ctx.hints.polygonSmooth != GL_FASTEST;
   pp.lineWidth = std::clamp(ctx.line.width, kMinLineWidth, kMaxLineWidth);
   pp.lineStipple = ctx.line.stippleEnabled;
   pp.lineStippleFactor = ctx.line.stippleFactor;

@@ -15,7 +15,7 @@ void addPolygon(Assembly& out, std::initializer_list<uint32_t> idx, uint32_t pro
 
 }  // namespace
 
-void assemble(Primitive prim, uint32_t n, Assembly& out) {
+void assemble(Primitive prim, uint32_t n, Assembly& out, bool continuesStrip) {
   out.indices.clear();
   out.polygons.clear();
   out.lines.clear();
@@ -30,7 +30,8 @@ void assemble(Primitive prim, uint32_t n, Assembly& out) {
     case Primitive::LineStrip:
     case Primitive::LineLoop:
       if (n < 2) break;
-      for (uint32_t i = 0; i + 1 < n; ++i) out.lines.push_back({i, i + 1, i + 1, i == 0});
+      for (uint32_t i = 0; i + 1 < n; ++i)
+        out.lines.push_back({i, i + 1, i + 1, i == 0 && !continuesStrip});
       // The closing segment's provoking vertex is the first (table 2.9).
       if (prim == Primitive::LineLoop) out.lines.push_back({n - 1, 0, 0, false});
       break;

@@ -40,6 +40,7 @@ struct Assembly {
 
 // Fills `out` (cleared first) for `count` vertices of primitive type `prim`.
 // Incomplete primitives are dropped as the specification says.
-void assemble(Primitive prim, uint32_t count, Assembly& out);
+// `continuesStrip`: a line strip's first segment does not reset the stipple.
+void assemble(Primitive prim, uint32_t count, Assembly& out, bool continuesStrip = false);
 
 }  // namespace softgl::pipeline

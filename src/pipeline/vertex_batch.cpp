@@ -12,6 +12,7 @@ void VertexBatch::clear() {
   edgeFlag.clear();
   materialIndex.clear();
   materials.clear();
+  continuesStrip = false;
 }
 
 }  // namespace softgl::pipeline

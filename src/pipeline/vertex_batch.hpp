@@ -38,6 +38,10 @@ struct VertexBatch {
   std::vector<uint32_t> materialIndex;
   std::vector<std::array<Material, 2>> materials;
 
+  // A line strip continued from the previous batch (evaluator meshes drawn
+  // in bounded batches): its first segment keeps the stipple counter.
+  bool continuesStrip = false;
+
   std::size_t size() const { return position.size(); }
   void clear();
 };

@@ -7,6 +7,7 @@
 
 #include "state/enables.hpp"
 #include "state/evaluators.hpp"
+#include "state/render_mode.hpp"
 #include "state/vertex_input.hpp"
 
 namespace softgl::state {
@@ -73,6 +74,49 @@ TEST(StateEvaluators, Errors) {
   ctx.error = GL_NO_ERROR;
   const std::vector<double> init = getMap(ctx, GL_MAP1_VERTEX_4, GL_COEFF);
   EXPECT_EQ(init, (std::vector<double>{0, 0, 0, 1}));
+}
+
+// Count of each token in a GL_2D feedback buffer of lines and triangles.
+std::array<int, 3> countTokens(const std::vector<GLfloat>& buf, GLint n) {
+  std::array<int, 3> c{};  // LINE_RESET, LINE, POLYGON
+  for (GLint i = 0; i < n;) {
+    const auto t = static_cast<GLenum>(buf[std::size_t(i)]);
+    if (t == GL_POLYGON_TOKEN) {
+      ++c[2];
+      i += 2 + 2 * GLint(buf[std::size_t(i) + 1]);
+    } else {
+      ++c[t == GL_LINE_RESET_TOKEN ? 0 : 1];
+      i += 5;
+    }
+  }
+  return c;
+}
+
+TEST(StateEvaluators, HugeMeshesDrawInBoundedBatches) {
+  Context ctx({});
+  map1(ctx, GL_MAP1_VERTEX_3, 0, 1, 3, 2, {-0.9f, 0, 0, 0.9f, 0.5f, 0});
+  setEnabled(ctx, GL_MAP1_VERTEX_3, true);
+  mapGrid1(ctx, 10000, 0, 1);
+  std::vector<GLfloat> buf(200000);
+  feedbackBuffer(ctx, GLsizei(buf.size()), GL_2D, buf.data());
+  renderMode(ctx, GL_FEEDBACK);
+  evalMesh1(ctx, GL_LINE, 0, 10000);
+  GLint n = renderMode(ctx, GL_RENDER);
+  // One strip: its first segment resets the stipple, the other 9999 continue it.
+  EXPECT_EQ(n, 10000 * 5);
+  EXPECT_EQ(countTokens(buf, n), (std::array<int, 3>{1, 9999, 0}));
+  EXPECT_LE(ctx.batch.position.capacity(), 4096u);
+
+  map2(ctx, GL_MAP2_VERTEX_3, 0, 1, 3, 2, 0, 1, 6, 2,
+       {-0.9f, -0.9f, 0, 0.9f, -0.9f, 0, -0.9f, 0.9f, 0, 0.9f, 0.9f, 0});
+  setEnabled(ctx, GL_MAP2_VERTEX_3, true);
+  mapGrid2(ctx, 6000, 0, 1, 1, 0, 1);
+  renderMode(ctx, GL_FEEDBACK);
+  evalMesh2(ctx, GL_FILL, 0, 6000, 0, 1);  // 6000 quads in one strip
+  n = renderMode(ctx, GL_RENDER);
+  EXPECT_EQ(countTokens(buf, n), (std::array<int, 3>{0, 0, 12000}));
+  EXPECT_LE(ctx.batch.position.capacity(), 4096u);
+  EXPECT_EQ(ctx.error, GL_NO_ERROR);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// Texture stages of the span chain: per live unit, in unit order, the
-// sampling stage then the environment stage (GL 1.5 §3.8.15: units apply in
+// Texture stages of the span chain: the sampling stage of every live unit,
+// then the environment stages in unit order (GL 1.5 §3.8.15: units apply in
 // sequence, each taking the previous unit's result as Cf).
 #include "raster/texture_stages.hpp"
 
@@ -27,12 +27,12 @@ void appendTextureStages(FragmentChain& chain, const TexturePlan& plan) {
   for (int u = 0; u < kTextureUnits; ++u)
     if (plan.liveUnits & (1u << u)) save = save || readsPrimary(plan.units[std::size_t(u)].env);
   if (save) chain.add(savePrimaryStage());
-  for (int u = 0; u < kTextureUnits; ++u) {
-    if (!(plan.liveUnits & (1u << u))) continue;
-    const TextureUnitPlan& unit = plan.units[std::size_t(u)];
-    chain.add(samplingStageFor(unit, u));
-    chain.add(envStageFor(unit, u));
-  }
+  // Every live unit samples before any environment runs: a GL_TEXTUREn
+  // combine source (the crossbar, GL 1.4 §3.8.13) may name a later unit.
+  for (int u = 0; u < kTextureUnits; ++u)
+    if (plan.liveUnits & (1u << u)) chain.add(samplingStageFor(plan.units[std::size_t(u)], u));
+  for (int u = 0; u < kTextureUnits; ++u)
+    if (plan.liveUnits & (1u << u)) chain.add(envStageFor(plan.units[std::size_t(u)], u));
 }
 
 }  // namespace softgl::raster

@@ -130,20 +130,15 @@ void Pipeline::shadePoint(const VertexPlan& plan, const VertexBatch& batch, Shad
   if (batch.size() == 0) return;
   if (!impl_) impl_.reset(new Impl);
   Impl& p = *impl_;
-  transformVertices(plan, batch, true, p.sv);
-  p.shade(plan, batch);
+  // The raster position keeps every unit's coordinates after texgen and the
+  // texture matrix (GL 1.5 §2.13), textured or not: every unit is read.
+  VertexPlan all = plan;
+  selectCoordUnits(all.texcoord, uint8_t((1u << kMaxTextureUnits) - 1));
+  transformVertices(all, batch, true, p.sv);
+  p.shade(all, batch);
   out.outcode = p.sv.outcode[0];
   out.visible = out.outcode == 0;
   out.win = p.sv.win[0];
-  // The raster position keeps every unit's coordinates (GL 1.5 §2.13): the
-  // live units' came through texgen and the texture matrix in shade(); the
-  // others are copied as recorded (their texgen/matrix are not applied yet).
-  for (int u = 0; u < kMaxTextureUnits; ++u) {
-    const auto& tc = batch.texcoord[std::size_t(u)];
-    if ((plan.texcoord.liveUnits & (1u << u)) || tc.empty()) continue;
-    for (std::size_t k = 0; k < 4; ++k)
-      out.win.v[std::size_t(raster::kTexCoord0 + 4 * u) + k] = tc[0][int(k)];
-  }
   out.clip = p.sv.clip[0];
   out.eye = p.sv.eye.empty() ? glm::dvec4(0.0) : p.sv.eye[0];
   if (p.sv.twoSided) {  // as draw(): the lighting stage keeps its buffers

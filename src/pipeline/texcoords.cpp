@@ -62,6 +62,24 @@ void generate(const TexCoordUnitPlan& up, int k, const VertexBatch& batch,
 
 }  // namespace
 
+void selectCoordUnits(TexCoordPlan& tp, uint8_t units) {
+  tp.liveUnits = units;
+  tp.recordUnits = 0;
+  tp.needEye = tp.needNormal = false;
+  for (int u = 0; u < kMaxTextureUnits; ++u) {
+    if (!(units & (1u << u))) continue;
+    const TexCoordUnitPlan& up = tp.units[std::size_t(u)];
+    if (up.genMask != 0xF) tp.recordUnits |= uint8_t(1u << u);
+    for (std::size_t k = 0; k < 4; ++k) {
+      if (!(up.genMask & (1u << k))) continue;
+      const TexGenMode m = up.mode[k];
+      tp.needEye = tp.needEye || (m != TexGenMode::ObjectLinear && m != TexGenMode::NormalMap);
+      tp.needNormal = tp.needNormal || m == TexGenMode::SphereMap ||
+                      m == TexGenMode::ReflectionMap || m == TexGenMode::NormalMap;
+    }
+  }
+}
+
 void texCoordVertices(const VertexPlan& plan, const VertexBatch& batch,
                       const std::vector<glm::dvec4>& eye, TexCoordScratch& s,
                       std::vector<raster::Vertex>& win) {

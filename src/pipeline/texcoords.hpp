@@ -16,6 +16,12 @@ struct TexCoordScratch {
   std::vector<glm::vec4> coord;    // one unit's (s,t,r,q)
 };
 
+// Makes `units` the units whose coordinates the vertex stage computes (the
+// units a consumer reads): sets liveUnits, recordUnits (those not wholly
+// generated, whose current coordinates glVertex records), needEye and
+// needNormal from tp.units, which validate fills for every unit.
+void selectCoordUnits(TexCoordPlan& tp, uint8_t units);
+
 // Writes varyings kTexCoord0 + 4u .. +3 of win[i] for each unit in
 // plan.texcoord.liveUnits. `eye` holds eye coordinates when plan.texcoord.needEye.
 void texCoordVertices(const VertexPlan& plan, const VertexBatch& batch,

@@ -1,6 +1,7 @@
 // validate(): the environment of each live unit (raster::TexEnvPlan) and the
 // texture coordinate work of the vertex stage (pipeline::TexCoordPlan).
 // Called by buildTexturePlans once liveUnits and the base formats are known.
+#include "pipeline/texcoords.hpp"
 #include "state/validate.hpp"
 
 namespace softgl::state {
@@ -132,32 +133,23 @@ void buildTextureEnvPlans(Context& ctx, pipeline::VertexPlan& vp, raster::Fragme
   const uint8_t live = fp.texture.liveUnits;
   pipeline::TexCoordPlan& tc = vp.texcoord;
   tc = {};
-  // Feedback reports unit 0's coordinates after texgen and the texture matrix
-  // (GL 1.5 5.3) whether or not the unit textures: the vertex stage computes them.
-  const uint8_t coordUnits =
-      ctx.selectFeedback.renderMode == GL_FEEDBACK ? static_cast<uint8_t>(live | 1u) : live;
-  tc.liveUnits = coordUnits;
   bool first = true;
   for (int u = 0; u < kMaxTextureUnits; ++u) {
-    if (!(coordUnits & (1u << u))) continue;
     const auto su = static_cast<size_t>(u);
     if (live & (1u << u)) {
       fp.texture.units[su].env = envPlanOf(ctx.texture.env.units[su], u, live, first);
       first = false;
     }
-    pipeline::TexCoordUnitPlan& cp = tc.units[su] =
-        coordPlanOf(ctx.texture.env.gen[su], ctx.transform.texture[su]);
-    if (cp.genMask != 0xF) tc.recordUnits |= static_cast<uint8_t>(1u << u);
-    for (int k = 0; k < 4; ++k) {
-      if (!(cp.genMask & (1u << k))) continue;
-      const pipeline::TexGenMode m = cp.mode[static_cast<size_t>(k)];
-      tc.needEye = tc.needEye || (m != pipeline::TexGenMode::ObjectLinear &&
-                                  m != pipeline::TexGenMode::NormalMap);
-      tc.needNormal = tc.needNormal || m == pipeline::TexGenMode::SphereMap ||
-                      m == pipeline::TexGenMode::ReflectionMap ||
-                      m == pipeline::TexGenMode::NormalMap;
-    }
+    // Every unit's texgen and matrix: the raster position reads them all.
+    tc.units[su] = coordPlanOf(ctx.texture.env.gen[su], ctx.transform.texture[su]);
   }
+  // Primitives' coordinates are read by the fragment stages (the live
+  // units) and, in GL_FEEDBACK mode, by feedback, which reports unit 0's
+  // after texgen and the texture matrix (GL 1.5 §5.3) whether it textures
+  // or not.
+  const uint8_t readers =
+      ctx.selectFeedback.renderMode == GL_FEEDBACK ? static_cast<uint8_t>(live | 1u) : live;
+  pipeline::selectCoordUnits(tc, readers);
 }
 
 }  // namespace softgl::state

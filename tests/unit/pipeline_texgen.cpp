@@ -111,3 +111,30 @@ TEST(PipelineTexgen, OnlyLiveUnitsAreWritten) {
 
 }  // namespace
 }  // namespace softgl::pipeline
+
+namespace softgl::pipeline {
+namespace {
+
+// selectCoordUnits: the units a consumer reads, which of them glVertex
+// records, and whether eye coordinates or normals are needed.
+TEST(PipelineTexgen, SelectCoordUnits) {
+  TexCoordPlan tp;
+  tp.units[1].genMask = 0xF;  // wholly generated: nothing to record
+  tp.units[1].mode = {TexGenMode::ObjectLinear, TexGenMode::ObjectLinear,
+                      TexGenMode::ObjectLinear, TexGenMode::ObjectLinear};
+  tp.units[2].genMask = 0x1;
+  tp.units[2].mode[0] = TexGenMode::SphereMap;
+  selectCoordUnits(tp, 0x3);
+  EXPECT_EQ(tp.liveUnits, 0x3);
+  EXPECT_EQ(tp.recordUnits, 0x1);
+  EXPECT_FALSE(tp.needEye);
+  EXPECT_FALSE(tp.needNormal);
+  selectCoordUnits(tp, 0xF);  // every unit, as for the raster position
+  EXPECT_EQ(tp.liveUnits, 0xF);
+  EXPECT_EQ(tp.recordUnits, 0xD);
+  EXPECT_TRUE(tp.needEye);
+  EXPECT_TRUE(tp.needNormal);
+}
+
+}  // namespace
+}  // namespace softgl::pipeline

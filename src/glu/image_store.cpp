@@ -30,13 +30,32 @@ PixelStoreModes modes(bool pack) {
   return m;
 }
 
-// One packed pixel type: container bytes and the (shift, bits) of each
-// component in format order.
-struct PackedLayout {
-  int bytes = 0;
-  int count = 0;
-  std::array<std::array<int, 2>, 4> field{};
-};
+// float -> GLushort as the C conversion on x86-64 gives it: truncation
+// through a 32-bit integer (out-of-range values wrap instead of trapping).
+uint16_t toUshort(double f) {
+  if (!(f > -2147483648.0 && f < 2147483648.0)) return 0;
+  return static_cast<uint16_t>(static_cast<int32_t>(f));
+}
+
+// Bytes per image row with the alignment padding.
+std::size_t rowBytes(const PixelStoreModes& m, GLint w, std::size_t groupBytes) {
+  const std::size_t groups = static_cast<std::size_t>(m.rowLength > 0 ? m.rowLength : w);
+  std::size_t row = groups * groupBytes;
+  const auto a = static_cast<std::size_t>(m.alignment);
+  if (row % a) row += a - row % a;
+  return row;
+}
+
+// GL_BITMAP rows: one bit per component, padded to the alignment.
+std::size_t bitmapRowBytes(const PixelStoreModes& m, GLint w, int comps) {
+  const std::size_t groups = static_cast<std::size_t>(m.rowLength > 0 ? m.rowLength : w);
+  std::size_t row = (groups * static_cast<std::size_t>(comps) + 7) / 8;
+  const auto a = static_cast<std::size_t>(m.alignment);
+  if (row % a) row += a - row % a;
+  return row;
+}
+
+}  // namespace
 
 PackedLayout packedLayout(GLenum type) {
   switch (type) {
@@ -99,32 +118,11 @@ void storeUnsigned(uint8_t* p, int bytes, bool swap, uint32_t v) {
   for (int i = 0; i < bytes; ++i) p[swap ? bytes - 1 - i : i] = uint8_t(v >> (8 * i));
 }
 
-// float -> GLushort as the C conversion on x86-64 gives it: truncation
-// through a 32-bit integer (out-of-range values wrap instead of trapping).
-uint16_t toUshort(double f) {
-  if (!(f > -2147483648.0 && f < 2147483648.0)) return 0;
-  return static_cast<uint16_t>(static_cast<int32_t>(f));
+uint32_t shoveComponent(GLenum type, float c, uint32_t max) {
+  if (type == GL_UNSIGNED_SHORT_5_6_5_REV || type == GL_UNSIGNED_BYTE_2_3_3_REV)
+    return static_cast<uint32_t>(double{c} * double(max) + 0.5);
+  return static_cast<uint32_t>(double(c * float(max)) + 0.5);
 }
-
-// Bytes per image row with the alignment padding.
-std::size_t rowBytes(const PixelStoreModes& m, GLint w, std::size_t groupBytes) {
-  const std::size_t groups = static_cast<std::size_t>(m.rowLength > 0 ? m.rowLength : w);
-  std::size_t row = groups * groupBytes;
-  const auto a = static_cast<std::size_t>(m.alignment);
-  if (row % a) row += a - row % a;
-  return row;
-}
-
-// GL_BITMAP rows: one bit per component, padded to the alignment.
-std::size_t bitmapRowBytes(const PixelStoreModes& m, GLint w, int comps) {
-  const std::size_t groups = static_cast<std::size_t>(m.rowLength > 0 ? m.rowLength : w);
-  std::size_t row = (groups * static_cast<std::size_t>(comps) + 7) / 8;
-  const auto a = static_cast<std::size_t>(m.alignment);
-  if (row % a) row += a - row % a;
-  return row;
-}
-
-}  // namespace
 
 PixelStoreModes currentUnpackModes() {
   return modes(false);
@@ -300,7 +298,7 @@ void packImage(const PixelStoreModes& m, GLint w, GLint h, GLenum format, GLenum
           const auto [shift, bits] = packed.field[std::size_t(k)];
           const uint32_t max = (1u << bits) - 1;
           const auto c = static_cast<float>(*in++ / 65535.0);
-          const auto v = static_cast<uint32_t>(double(c * float(max)) + 0.5);
+          const uint32_t v = shoveComponent(type, c, max);
           u |= (v << shift) & (max << shift);
         }
         storeUnsigned(p, elem, swap, u);

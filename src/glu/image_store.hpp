@@ -4,6 +4,7 @@
 // (libGLU works at 16 bits per component between its input and output).
 #include <GL/gl.h>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -17,6 +18,23 @@ struct PixelStoreModes {
 
 PixelStoreModes currentUnpackModes();  // glGetIntegerv(GL_UNPACK_*)
 PixelStoreModes currentPackModes();    // glGetIntegerv(GL_PACK_*)
+
+// One packed pixel type: container bytes and the (shift, bits) of each
+// component in format order; bytes == 0 for the other types.
+struct PackedLayout {
+  int bytes = 0;
+  int count = 0;
+  std::array<std::array<int, 2>, 4> field{};
+};
+PackedLayout packedLayout(GLenum type);
+int elementBytes(GLenum type);  // bytes of one element (one packed pixel); 0 if unknown
+// An element of `bytes` bytes as an unsigned value, bytes reversed when swap.
+uint32_t loadUnsigned(const uint8_t* p, int bytes, bool swap);
+void storeUnsigned(uint8_t* p, int bytes, bool swap, uint32_t v);
+
+// A normalised component c back to `max` levels, rounded as libGLU's shove
+// routines do it (the 5_6_5_REV and 2_3_3_REV ones multiply in double).
+uint32_t shoveComponent(GLenum type, float c, uint32_t max);
 
 bool legalFormat(GLenum format);
 bool legalType(GLenum type);

@@ -1,0 +1,34 @@
+#pragma once
+// The cores of gluBuild1D/2DMipmaps(Levels) (GLU 1.3 §3.2), calling
+// glTexImage as libGLU does: the same levels, sizes, pixel-store settings and
+// data, so the texture images come out byte for byte the same.
+#include <GL/gl.h>
+
+namespace softgl::glu {
+
+// libGLU's argument check: 0, GLU_INVALID_ENUM or GLU_INVALID_OPERATION.
+GLint checkMipmapArgs(GLenum format, GLenum type);
+// log2 of a power of two, -1 otherwise.
+int exactLog2(GLint value);
+// libGLU's rounding of a size to a power of two (3 -> 4, 5 -> 4, 6 -> 8).
+GLint nearestPower(GLint value);
+// The largest power-of-two size near width x height whose mipmap fits (by
+// proxy textures at level 1).
+void closestFit(GLenum target, GLint width, GLint height, GLint internalFormat, GLenum format,
+                GLenum type, GLint& newWidth, GLint& newHeight);
+bool legalLevels(GLint userLevel, GLint baseLevel, GLint maxLevel, GLint totalLevels);
+
+struct MipmapRequest {
+  GLenum target;
+  GLint internalFormat;
+  GLint width, height;        // the user's image (height 1 for 1D)
+  GLint widthPow, heightPow;  // the size of level userLevel
+  GLenum format, type;
+  GLint userLevel, baseLevel, maxLevel;
+  const void* data;
+};
+
+GLint build1DMipmapLevels(const MipmapRequest& r);
+GLint build2DMipmapLevels(const MipmapRequest& r);
+
+}  // namespace softgl::glu

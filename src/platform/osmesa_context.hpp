@@ -41,7 +41,7 @@ constexpr int kMaxDrawableSize = 16384;
 // The GL version contexts implement (GL_VERSION's, a unit test keeps them in
 // step); OSMesaCreateContextAttribs refuses newer requests.
 constexpr int kContextMajorVersion = 1;
-constexpr int kContextMinorVersion = 1;
+constexpr int kContextMinorVersion = 5;
 
 // What a context is created with, after OSMesaCreateContext{Ext,Attribs}
 // arguments have been parsed.

@@ -203,7 +203,7 @@ TEST(StateQueries, Strings) {
   EXPECT_STREQ(reinterpret_cast<const char*>(glGetString(GL_RENDERER)),
                "softgl software rasterizer");
   const std::string version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-  EXPECT_EQ(version.rfind("1.1 softgl ", 0), 0u);
+  EXPECT_EQ(version.rfind("1.5 softgl ", 0), 0u);
   // Only what works: the imaging subset and texture compression are not offered.
   const std::string ext = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
   EXPECT_NE(ext.find("GL_ARB_vertex_buffer_object"), std::string::npos);

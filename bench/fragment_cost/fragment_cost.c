@@ -3,7 +3,10 @@
  * draws LAYERS full-screen quads on a 256x256 RGBA8 OSMesa buffer. MODE "plain" draws them
  * with every fragment operation off; "blendfog" with GL_BLEND (SRC_ALPHA,
  * ONE_MINUS_SRC_ALPHA) and GL_FOG (GL_EXP, per pixel) on; "disabled" sets up the blend and
- * fog state but leaves both disabled (must cost what "plain" costs). The per-pixel figure is
+ * fog state but leaves both disabled (must cost what "plain" costs); "fognicest" and
+ * "fogfastest" turn on GL_EXP fog alone under each GL_FOG_HINT (per pixel, per vertex);
+ * "smoothnicest" and "smoothfastest" turn on GL_POLYGON_SMOOTH alone under each
+ * GL_POLYGON_SMOOTH_HINT (exact coverage, separable estimate). The per-pixel figure is
  * (Ir(LAYERS = n) - Ir(LAYERS = 0)) / (n * 256 * 256), which removes the fixed start-up. */
 #include <GL/gl.h>
 #include <GL/osmesa.h>
@@ -15,7 +18,10 @@ enum { kSize = 256 };
 
 int main(int argc, char** argv) {
   if (argc != 3) {
-    fprintf(stderr, "usage: %s plain|blendfog|disabled LAYERS\n", argv[0]);
+    fprintf(stderr,
+            "usage: %s plain|blendfog|disabled|fognicest|fogfastest|smoothnicest|smoothfastest "
+            "LAYERS\n",
+            argv[0]);
     return 2;
   }
   const int layers = atoi(argv[2]);
@@ -38,6 +44,18 @@ int main(int argc, char** argv) {
   if (blendfog) {
     glEnable(GL_BLEND);
     glEnable(GL_FOG);
+  }
+  const char* const fog = strncmp(argv[1], "fog", 3) == 0 ? argv[1] + 3 : NULL;
+  const char* const smooth = strncmp(argv[1], "smooth", 6) == 0 ? argv[1] + 6 : NULL;
+  if (fog) {
+    glFogi(GL_FOG_MODE, GL_EXP);
+    glFogf(GL_FOG_DENSITY, 0.5f);
+    glHint(GL_FOG_HINT, strcmp(fog, "fastest") == 0 ? GL_FASTEST : GL_NICEST);
+    glEnable(GL_FOG);
+  }
+  if (smooth) {
+    glHint(GL_POLYGON_SMOOTH_HINT, strcmp(smooth, "fastest") == 0 ? GL_FASTEST : GL_NICEST);
+    glEnable(GL_POLYGON_SMOOTH);
   }
   for (int i = 0; i < layers; ++i) {
     glBegin(GL_QUADS);

@@ -14,7 +14,7 @@ ir() {
     "$out/fragment_cost" "$1" "$2" >/dev/null 2>"$out/log.$1.$2"
   sed -n 's/^summary: //p' "$out/cg.$1.$2"
 }
-for mode in plain disabled blendfog; do
+for mode in plain disabled blendfog fognicest fogfastest smoothnicest smoothfastest; do
   base=$(ir "$mode" 0)
   full=$(ir "$mode" 4)
   awk -v m="$mode" -v b="$base" -v f="$full" \

@@ -1,8 +1,10 @@
 #pragma once
 // Per-unit texture coordinate generation and texture matrices for the vertex
-// stage (GL 1.5 §2.11.4, §2.10.2). Only the live units (those the fragment
-// plan samples) are listed; a unit's identity matrix and ungenerated
-// coordinates cost nothing.
+// stage (GL 1.5 §2.11.4, §2.10.2). Validate fills `units` for every unit;
+// selectCoordUnits (pipeline/texcoords.hpp) then marks the units a consumer
+// reads (the sampled units for primitives, unit 0 too in GL_FEEDBACK, every
+// unit for the raster position), and only those are computed. A unit's
+// identity matrix and ungenerated coordinates cost nothing.
 #include <array>
 #include <cstdint>
 
@@ -21,10 +23,10 @@ struct TexCoordUnitPlan {
 };
 
 struct TexCoordPlan {
-  uint8_t liveUnits = 0;    // units whose coordinates reach the rasterizer
-  uint8_t recordUnits = 0;  // live units that read the current coordinates (not all generated)
-  bool needEye = false;     // EYE_LINEAR, SPHERE_MAP or REFLECTION_MAP on a live unit
-  bool needNormal = false;  // SPHERE_MAP, REFLECTION_MAP or NORMAL_MAP on a live unit
+  uint8_t liveUnits = 0;    // units whose coordinates are computed (selectCoordUnits)
+  uint8_t recordUnits = 0;  // of those, units that read the current coordinates (not all generated)
+  bool needEye = false;     // EYE_LINEAR, SPHERE_MAP or REFLECTION_MAP on one of them
+  bool needNormal = false;  // SPHERE_MAP, REFLECTION_MAP or NORMAL_MAP on one of them
   std::array<TexCoordUnitPlan, 4> units{};
 };
 

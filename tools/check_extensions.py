@@ -41,10 +41,10 @@ def advertised(osmesa):
     return names
 
 
-def required_commands(gl_xml):
-    """extension name -> commands it requires for the desktop GL API."""
+def required_commands(root):
+    """extension name -> commands it requires for the desktop GL API (root: gl.xml's)."""
     out = {}
-    for ext in ET.parse(gl_xml).getroot().iter("extension"):
+    for ext in root.iter("extension"):
         if "gl" not in ext.get("supported", "").split("|"):
             continue
         cmds = []
@@ -61,7 +61,7 @@ def main():
     osmesa, libgl = libdir / "libOSMesa.so.8", libdir / "libGL.so.1"
     osmesa_syms, gl_syms = exported(osmesa), exported(libgl)
     proc = resolver(osmesa, "OSMesaGetProcAddress")
-    known = required_commands(gl_xml)
+    known = required_commands(ET.parse(gl_xml).getroot())
     names = advertised(osmesa)
     failures = 0
     for name in names:

@@ -14,6 +14,8 @@ import subprocess
 import sys
 import xml.etree.ElementTree as ET
 
+from check_extensions import required_commands
+
 
 def defined_functions(archive):
     out = subprocess.run(["nm", "--defined-only", "-g", archive], check=True,
@@ -22,22 +24,11 @@ def defined_functions(archive):
             if len(f) == 3 and f[1] == "T"}
 
 
-def desktop_extension_commands(root):
-    """Commands some extension of the desktop GL API requires (not GLES-only ones)."""
-    names = set()
-    for ext in root.iter("extension"):
-        if "gl" in ext.get("supported", "").split("|"):
-            for req in ext.iter("require"):
-                if req.get("api", "gl") == "gl":
-                    names.update(c.get("name") for c in req.iter("command"))
-    return names
-
-
 def main():
     archive, gl_xml, out = sys.argv[1:4]
     defined = defined_functions(archive)
     root = ET.parse(gl_xml).getroot()
-    desktop = desktop_extension_commands(root)
+    desktop = set().union(*required_commands(root).values())
     pairs = []
     for cmd in root.find("commands").iter("command"):
         alias = cmd.find("alias")

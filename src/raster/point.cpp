@@ -1,15 +1,15 @@
 // Points, GL 1.5 §3.3. Non-antialiased: a square of the rounded size; odd
 // sizes centre on the pixel holding the point, even sizes on the nearest
-// pixel corner. Antialiased: the disc of diameter `size` (not rounded) around
-// the point; each pixel's coverage is approximated by how far its centre lies
-// inside the circle, clamp(r + 1/2 - distance, 0, 1), which is the exact
-// area fraction for a straight edge crossing the pixel horizontally. Every
-// fragment takes the vertex's values.
+// pixel corner, the point taken on the 1/256 subpixel grid. Antialiased: the disc of diameter
+// `size` (not rounded) around the point; each pixel's coverage is approximated by how far its
+// centre lies inside the circle, clamp(r + 1/2 - distance, 0, 1), which is the exact area fraction
+// for a straight edge crossing the pixel horizontally. Every fragment takes the vertex's values.
 #include <algorithm>
 #include <cmath>
 
 #include "raster/fragment_values.hpp"
 #include "raster/rasterizer.hpp"
+#include "raster/subpixel.hpp"
 
 namespace softgl::raster {
 
@@ -23,8 +23,10 @@ void Rasterizer::point(const Vertex& p, float depthOffset) {
   if (prim_.pointSmooth) return smoothPoint(p, sf, depthOffset);
   const int size = std::clamp(static_cast<int>(std::nearbyint(sf)), 1, 4096);
   const double bias = (size % 2 == 0) ? 0.5 : 0.0;
-  const double fx = std::floor(double{p.x} + bias) - size / 2;
-  const double fy = std::floor(double{p.y} + bias) - size / 2;
+  // On the subpixel grid first: a point meant to lie on a pixel edge (x = 4
+  // through float clip coordinates may arrive as 3.9999990) lands on it.
+  const double fx = std::floor(snapToSubpixel(p.x) + bias) - size / 2;
+  const double fy = std::floor(snapToSubpixel(p.y) + bias) - size / 2;
   // Clip in double: the point may be anywhere.
   const double cx0 = clip_.x, cy0 = clip_.y;
   const double xl = std::max(fx, cx0), xr = std::min(fx + size - 1, cx0 + clip_.w - 1);

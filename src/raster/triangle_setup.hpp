@@ -10,12 +10,11 @@
 #include <cstdint>
 
 #include "raster/plan.hpp"
+#include "raster/subpixel.hpp"
 #include "raster/vertex.hpp"
 
 namespace softgl::raster {
 
-constexpr int kSubpixelBits = 8;
-constexpr int kSubpixelOne = 1 << kSubpixelBits;
 // Largest |window coordinate| the fixed-point setup accepts. Edge products
 // stay below 2^61: |X| < 2^29 in 1/256 units, differences < 2^30.
 constexpr double kGuardBand = 2097152.0;  // 2^21 pixels

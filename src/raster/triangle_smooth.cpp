@@ -18,11 +18,8 @@ namespace softgl::raster {
 void Rasterizer::smoothTriangle(const Vertex& a, const Vertex& b, const Vertex& c,
                                 float depthOffset) {
   // The same 1/256 pixel snapping as aliased triangles.
-  const auto snap = [](float v) {
-    return std::nearbyint(static_cast<double>(v) * kSubpixelOne) / kSubpixelOne;
-  };
-  const std::array<double, 3> x = {snap(a.x), snap(b.x), snap(c.x)};
-  const std::array<double, 3> y = {snap(a.y), snap(b.y), snap(c.y)};
+  const std::array<double, 3> x = {snapToSubpixel(a.x), snapToSubpixel(b.x), snapToSubpixel(c.x)};
+  const std::array<double, 3> y = {snapToSubpixel(a.y), snapToSubpixel(b.y), snapToSubpixel(c.y)};
   TriangleSquareCoverage cov;
   if (!cov.setup(x, y)) return;
   TrianglePlanes p;

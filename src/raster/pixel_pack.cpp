@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <cstring>
-#include <vector>
 
 #include "raster/framebuffer_access.hpp"
 #include "raster/pixel_element.hpp"
@@ -140,24 +139,28 @@ int colorComponents(PixelFormat f, const std::array<float, 4>& c, bool clamp, do
   }
 }
 
-// One row of float RGBA pixels as format f, type t, at out. `values` is
-// scratch space for the components.
+// One row of float RGBA pixels as format f, type t, at out, kPackChunk
+// pixels at a time so that the scratch space does not follow the width.
 void packColorRow(PixelFormat f, PixelType t, bool swap, int width, const float* rgba, bool clamp,
-                  std::vector<double>& values, uint8_t* out) {
+                  uint8_t* out) {
   const auto n = static_cast<std::size_t>(componentCount(f));
-  values.resize(static_cast<std::size_t>(width) * n);
-  for (std::size_t i = 0; i < static_cast<std::size_t>(width); ++i) {
-    std::array<float, 4> c{rgba[4 * i], rgba[4 * i + 1], rgba[4 * i + 2], rgba[4 * i + 3]};
-    if (clamp)
-      for (float& ch : c) ch = std::clamp(ch, 0.0f, 1.0f);  // NaN stays, toUnsigned makes it 0
-    colorComponents(f, c, clamp, &values[i * n]);
-  }
-  if (isPackedType(t)) {
-    const std::size_t pixel = pixelBytes(f, t);
-    for (std::size_t i = 0; i < static_cast<std::size_t>(width); ++i)
-      storePacked(&values[i * n], t, swap, out + i * pixel);
-  } else {
-    storeComponents(values.data(), values.size(), t, false, swap, out);
+  const std::size_t pixel = pixelBytes(f, t);
+  std::array<double, 4 * kPackChunk> values;
+  for (int i0 = 0; i0 < width; i0 += kPackChunk) {
+    const auto count = static_cast<std::size_t>(std::min(kPackChunk, width - i0));
+    const float* in = rgba + 4 * static_cast<std::size_t>(i0);
+    for (std::size_t i = 0; i < count; ++i) {
+      std::array<float, 4> c{in[4 * i], in[4 * i + 1], in[4 * i + 2], in[4 * i + 3]};
+      if (clamp)
+        for (float& ch : c) ch = std::clamp(ch, 0.0f, 1.0f);  // NaN stays, toUnsigned makes it 0
+      colorComponents(f, c, clamp, &values[i * n]);
+    }
+    uint8_t* at = out + static_cast<std::size_t>(i0) * pixel;
+    if (isPackedType(t)) {
+      for (std::size_t i = 0; i < count; ++i) storePacked(&values[i * n], t, swap, at + i * pixel);
+    } else {
+      storeComponents(values.data(), count * n, t, false, swap, at);
+    }
   }
 }
 
@@ -206,16 +209,17 @@ void packColor(PixelFormat f, PixelType t, const PackLayout& layout, int w, int 
                static_cast<std::size_t>(layout.skipRows) * stride +
                static_cast<std::size_t>(layout.skipPixels) * pixelBytes(f, t);
   const bool clampAll = clamp || t != PixelType::Float;
-  std::vector<double> values;
   for (int z = 0; z < d; ++z)
     for (int row = 0; row < h; ++row) {
       packColorRow(
-          f, t, layout.swapBytes, w, rgba, clampAll, values,
+          f, t, layout.swapBytes, w, rgba, clampAll,
           base + static_cast<std::size_t>(z) * image + static_cast<std::size_t>(row) * stride);
       rgba += 4 * static_cast<std::size_t>(w);
     }
 }
 
+// glReadPixels goes row by row and, within a row, kPackChunk pixels at a
+// time: its scratch memory is fixed whatever the width or the row length.
 void readPixels(const Framebuffer& fb, const PixelRect& rect, PixelFormat format, PixelType type,
                 const PackLayout& layout, bool clampColor, void* dest,
                 const PixelTransfer* transfer) {
@@ -224,62 +228,65 @@ void readPixels(const Framebuffer& fb, const PixelRect& rect, PixelFormat format
   const std::size_t pixel = pixelBytes(format, type);
   auto* base = static_cast<uint8_t*>(dest) + static_cast<std::size_t>(layout.skipRows) * stride +
                static_cast<std::size_t>(layout.skipPixels) * pixel;
-  const auto width = static_cast<std::size_t>(rect.width);
-  std::vector<double> values(width);
-  if (format != PixelFormat::Depth && format != PixelFormat::Stencil) {
-    // The colour conversion to fixed point clamps anyway; float output keeps
-    // unclamped values only for unclamped float buffers.
-    const bool clamp = clampColor || type != PixelType::Float;
-    std::vector<float> rgba(4 * width);
-    for (int row = 0; row < rect.height; ++row) {
-      const int y = rect.y + row;
-      for (int i = 0; i < rect.width; ++i) {
-        const int x = rect.x + i;
-        const bool inside = y >= 0 && y < fb.height() && x >= 0 && x < fb.width();
-        // GL leaves pixels outside the window undefined; we write zero.
-        const std::array<float, 4> c = inside ? readColor(fb, x, y) : std::array<float, 4>{};
-        std::copy(c.begin(), c.end(), &rgba[4 * static_cast<std::size_t>(i)]);
-      }
-      if (transfer && !transfer->colorIsIdentity()) transferColor(*transfer, rgba.data(), width);
-      packColorRow(format, type, layout.swapBytes, rect.width, rgba.data(), clamp, values,
-                   base + static_cast<std::size_t>(row) * stride);
-    }
-    return;
-  }
+  const bool colour = format != PixelFormat::Depth && format != PixelFormat::Stencil;
+  // The colour conversion to fixed point clamps anyway; float output keeps
+  // unclamped values only for unclamped float buffers.
+  const bool clamp = clampColor || type != PixelType::Float;
   const bool index = format == PixelFormat::Stencil;
-  std::vector<uint32_t> indices(index ? width : 0);
   const double depthScale = fb.depth.bits > 0 ? 1.0 / static_cast<double>(fb.depth.maxValue()) : 0;
+  std::array<float, 4 * kPackChunk> rgba;
+  std::array<double, kPackChunk> values;
+  std::array<uint32_t, kPackChunk> indices;
   for (int row = 0; row < rect.height; ++row) {
-    const int y = rect.y + row;
+    const int64_t y = int64_t{rect.y} + row;
     const bool rowInside = y >= 0 && y < fb.height();
-    for (int i = 0; i < rect.width; ++i) {
-      const int x = rect.x + i;
-      double& v = values[static_cast<std::size_t>(i)];
-      v = 0.0;
-      if (!rowInside || x < 0 || x >= fb.width()) continue;
-      const std::size_t at = static_cast<std::size_t>(y) * static_cast<std::size_t>(fb.width()) +
-                             static_cast<std::size_t>(x);
-      if (index) {
-        if (fb.stencil.values.size() > at) v = fb.stencil.values[at];
-      } else if (fb.depth.values.size() > at) {
-        v = fb.depth.values[at] * depthScale;
+    for (int i0 = 0; i0 < rect.width; i0 += kPackChunk) {
+      const int count = std::min(kPackChunk, rect.width - i0);
+      const auto n = static_cast<std::size_t>(count);
+      uint8_t* out =
+          base + static_cast<std::size_t>(row) * stride + static_cast<std::size_t>(i0) * pixel;
+      if (colour) {
+        for (int i = 0; i < count; ++i) {
+          const int64_t x = int64_t{rect.x} + i0 + i;
+          const bool inside = rowInside && x >= 0 && x < fb.width();
+          // GL leaves pixels outside the window undefined; we write zero.
+          const std::array<float, 4> c =
+              inside ? readColor(fb, static_cast<int>(x), static_cast<int>(y))
+                     : std::array<float, 4>{};
+          std::copy(c.begin(), c.end(), &rgba[4 * static_cast<std::size_t>(i)]);
+        }
+        if (transfer && !transfer->colorIsIdentity()) transferColor(*transfer, rgba.data(), n);
+        packColorRow(format, type, layout.swapBytes, count, rgba.data(), clamp, out);
+        continue;
       }
+      for (int i = 0; i < count; ++i) {
+        const int64_t x = int64_t{rect.x} + i0 + i;
+        double& v = values[static_cast<std::size_t>(i)];
+        v = 0.0;
+        if (!rowInside || x < 0 || x >= fb.width()) continue;
+        const std::size_t at = static_cast<std::size_t>(y) * static_cast<std::size_t>(fb.width()) +
+                               static_cast<std::size_t>(x);
+        if (index) {
+          if (fb.stencil.values.size() > at) v = fb.stencil.values[at];
+        } else if (fb.depth.values.size() > at) {
+          v = fb.depth.values[at] * depthScale;
+        }
+      }
+      if (transfer && index) {
+        for (std::size_t i = 0; i < n; ++i) indices[i] = static_cast<uint32_t>(values[i]);
+        transferIndex(*transfer, true, indices.data(), n);
+        // Indices pack masked to the type's width: keep them as signed values
+        // so that the conversion below wraps them, not saturates.
+        for (std::size_t i = 0; i < n; ++i) values[i] = static_cast<int32_t>(indices[i]);
+      } else if (transfer) {
+        // Depth in double (32-bit buffers); clamped after scale and bias.
+        for (std::size_t i = 0; i < n; ++i)
+          values[i] = std::clamp(values[i] * static_cast<double>(transfer->depthScale) +
+                                     static_cast<double>(transfer->depthBias),
+                                 0.0, 1.0);
+      }
+      storeComponents(values.data(), n, type, index, layout.swapBytes, out);
     }
-    if (transfer && index) {
-      for (std::size_t i = 0; i < width; ++i) indices[i] = static_cast<uint32_t>(values[i]);
-      transferIndex(*transfer, true, indices.data(), width);
-      // Indices pack masked to the type's width: keep them as signed values
-      // so that the conversion below wraps them, not saturates.
-      for (std::size_t i = 0; i < width; ++i) values[i] = static_cast<int32_t>(indices[i]);
-    } else if (transfer) {
-      // Depth in double (32-bit buffers); clamped after scale and bias.
-      for (double& v : values)
-        v = std::clamp(v * static_cast<double>(transfer->depthScale) +
-                           static_cast<double>(transfer->depthBias),
-                       0.0, 1.0);
-    }
-    storeComponents(values.data(), width, type, index, layout.swapBytes,
-                    base + static_cast<std::size_t>(row) * stride);
   }
 }
 

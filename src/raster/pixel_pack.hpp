@@ -10,6 +10,9 @@
 
 namespace softgl::raster {
 
+// Pixels packed per step of a row: the fixed scratch size of the pack paths.
+inline constexpr int kPackChunk = 1024;
+
 enum class PixelFormat : uint8_t {
   Red,
   Green,

@@ -23,7 +23,7 @@ using raster::PixelType;
 // is packed. Rows go in chunks, so memory does not follow the width.
 void readStencilBitmap(const Context& ctx, const raster::PixelRect& r, void* pixels) {
   const raster::Framebuffer& fb = *readFramebufferOf(ctx);
-  constexpr int kChunk = 1024;
+  constexpr int kChunk = raster::kPackChunk;
   std::array<uint32_t, kChunk> index{};
   std::array<uint8_t, kChunk / 8> bits{};
   const raster::PackLayout layout = packLayout(ctx.pixelStore.pack);

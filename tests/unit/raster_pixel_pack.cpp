@@ -225,5 +225,72 @@ TEST(RasterPixelPack, StencilAsBitmap) {
   EXPECT_EQ(v[0], 0xA0);  // bit 0 of 1, 2, 3 -> 1 0 1, MSB first
 }
 
+// A read wider than the pack path's chunk (raster::kPackChunk pixels), partly
+// outside the window, with a row length, skips, alignment and pixel transfer:
+// every pixel's bytes equal those of a 1 x 1 read of it, and the bytes between
+// the rectangle's rows are untouched.
+TEST(RasterPixelPack, WideReadMatchesPerPixelReads) {
+  constexpr int kW = 3000, kH = 2;
+  static_assert(kW > 2 * raster::kPackChunk);
+  TestContext t(kW, kH, 24, 8);
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      uint8_t* p = raster::pixelRow(t.fb.color, y) + 4 * x;
+      p[0] = static_cast<uint8_t>(x);
+      p[1] = static_cast<uint8_t>(x >> 8);
+      p[2] = static_cast<uint8_t>(x * 7 + y);
+      p[3] = static_cast<uint8_t>(255 - x);
+      const auto at = static_cast<size_t>(y * kW + x);
+      t.fb.depth.values[at] = static_cast<uint32_t>(x * 5591u + static_cast<uint32_t>(y) * 3u);
+      t.fb.stencil.values[at] = static_cast<uint8_t>(x * 3 + y);
+    }
+  glPixelTransferf(GL_RED_SCALE, 0.5f);
+  glPixelTransferf(GL_DEPTH_BIAS, 0.125f);
+  glPixelTransferi(GL_INDEX_OFFSET, 3);
+  struct Read {
+    GLenum format, type;
+    size_t pixel;  // bytes
+  };
+  const Read reads[] = {
+      {GL_RGBA, GL_UNSIGNED_BYTE, 4},           {GL_RGB, GL_FLOAT, 12},
+      {GL_LUMINANCE_ALPHA, GL_SHORT, 4},        {GL_BGRA, GL_UNSIGNED_SHORT_4_4_4_4_REV, 2},
+      {GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, 4}, {GL_DEPTH_COMPONENT, GL_FLOAT, 4},
+      {GL_STENCIL_INDEX, GL_UNSIGNED_SHORT, 2},
+  };
+  constexpr int kX = -5, kWidth = kW + 10, kRowLength = kWidth + 90, kSkipPixels = 7;
+  for (const Read& r : reads) {
+    SCOPED_TRACE(r.format);
+    SCOPED_TRACE(r.type);
+    glPixelStorei(GL_PACK_ALIGNMENT, 8);
+    glPixelStorei(GL_PACK_ROW_LENGTH, kRowLength);
+    glPixelStorei(GL_PACK_SKIP_PIXELS, kSkipPixels);
+    glPixelStorei(GL_PACK_SKIP_ROWS, 1);
+    const size_t stride = (static_cast<size_t>(kRowLength) * r.pixel + 7) / 8 * 8;
+    std::vector<GLubyte> wide(stride * (kH + 1), 0xEE);
+    glReadPixels(kX, 0, kWidth, kH, r.format, r.type, wide.data());
+    ASSERT_EQ(error(), GLenum(GL_NO_ERROR));
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
+    glPixelStorei(GL_PACK_SKIP_ROWS, 0);
+    for (int row = 0; row < kH; ++row) {
+      const GLubyte* line = wide.data() + stride * static_cast<size_t>(row + 1);
+      for (size_t b = 0; b < static_cast<size_t>(kSkipPixels) * r.pixel; ++b)
+        ASSERT_EQ(line[b], 0xEE) << "row " << row << " byte " << b;
+      for (size_t b = static_cast<size_t>(kSkipPixels + kWidth) * r.pixel; b < stride; ++b)
+        ASSERT_EQ(line[b], 0xEE) << "row " << row << " byte " << b;
+      for (int i = 0; i < kWidth; ++i) {
+        std::array<GLubyte, 16> one{};
+        glReadPixels(kX + i, row, 1, 1, r.format, r.type, one.data());
+        ASSERT_EQ(0, std::memcmp(one.data(), line + static_cast<size_t>(kSkipPixels + i) * r.pixel,
+                                 r.pixel))
+            << "pixel " << kX + i << ", " << row;
+      }
+    }
+    for (size_t b = 0; b < stride; ++b) ASSERT_EQ(wide[b], 0xEE) << "skipped row byte " << b;
+  }
+  EXPECT_EQ(error(), GLenum(GL_NO_ERROR));
+}
+
 }  // namespace
 }  // namespace softgl

@@ -53,3 +53,20 @@ if(SOFTGL_MESA_OSMESA_FOR_TESTS)
   gtest_discover_tests(softgl_glu_tests_mesa TEST_PREFIX mesa. PROPERTIES LABELS glu-mesa
     DISCOVERY_TIMEOUT 60)
 endif()
+
+# Our libGLU.so.1 against the system's libGLU, both dlopened over one
+# recording GL that the test executable exports (tests/glu_match).
+find_library(SOFTGL_SYSTEM_GLU NAMES libGLU.so.1 PATHS /usr/lib/x86_64-linux-gnu NO_DEFAULT_PATH)
+if(SOFTGL_SYSTEM_GLU AND TARGET GLU)
+  add_executable(softgl_glu_match_tests ${CMAKE_CURRENT_SOURCE_DIR}/glu_match/fake_gl.cpp
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/glu_match/libglu_match_test.cpp
+                                        ${CMAKE_SOURCE_DIR}/src/glu/image_store.cpp)
+  target_include_directories(softgl_glu_match_tests PRIVATE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src)
+  target_compile_options(softgl_glu_match_tests PRIVATE ${SOFTGL_WARNINGS})
+  target_compile_definitions(softgl_glu_match_tests PRIVATE
+    SOFTGL_OUR_GLU="$<TARGET_FILE:GLU>" SOFTGL_SYSTEM_GLU="${SOFTGL_SYSTEM_GLU}")
+  target_link_libraries(softgl_glu_match_tests PRIVATE GTest::gtest GTest::gtest_main ${CMAKE_DL_LIBS})
+  set_target_properties(softgl_glu_match_tests PROPERTIES ENABLE_EXPORTS ON)
+  add_dependencies(softgl_glu_match_tests GLU)
+  gtest_discover_tests(softgl_glu_match_tests PROPERTIES LABELS glu DISCOVERY_TIMEOUT 60)
+endif()

@@ -207,7 +207,10 @@ void unpackImage(const PixelStoreModes& m, GLint w, GLint h, GLenum format, GLen
   }
   const PackedLayout packed = packedLayout(type);
   const int elem = elementBytes(type);
-  const bool swap = m.swapBytes && elem > 1;
+  // libGLU reads packed pixels through its swap macros, which assemble them
+  // in the host's (little-endian) order: it never swaps them on the way in,
+  // only on the way out.
+  const bool swap = m.swapBytes && elem > 1 && !packed.bytes;
   const std::size_t groupBytes = static_cast<std::size_t>(packed.bytes ? elem : elem * comps);
   const std::size_t row = rowBytes(m, w, groupBytes);
   const std::size_t elems = packed.bytes ? static_cast<std::size_t>(w) : perRow;
@@ -333,6 +336,47 @@ void packImage(const PixelStoreModes& m, GLint w, GLint h, GLenum format, GLenum
       storeUnsigned(p, elem, swap, u);
     }
   }
+}
+
+namespace {
+
+std::size_t groupBytesOf(GLenum format, GLenum type) {
+  const int elem = elementBytes(type);
+  return static_cast<std::size_t>(isPackedType(type) ? elem : elem * componentsOf(format));
+}
+
+}  // namespace
+
+std::size_t imageStride(const PixelStoreModes& m, GLint w, GLint h, GLenum format, GLenum type) {
+  return static_cast<std::size_t>(m.imageHeight > 0 ? m.imageHeight : h) *
+         rowBytes(m, w, groupBytesOf(format, type));
+}
+
+std::size_t imageExtent(const PixelStoreModes& m, GLint w, GLint h, GLint d, GLenum format,
+                        GLenum type) {
+  const std::size_t group = groupBytesOf(format, type);
+  return imageStride(m, w, h, format, type) * std::size_t(m.skipImages + d - 1) +
+         rowBytes(m, w, group) * std::size_t(m.skipRows + h - 1) +
+         group * std::size_t(m.skipPixels + w);
+}
+
+void unpackImage3D(const PixelStoreModes& m, GLint w, GLint h, GLint d, GLenum format, GLenum type,
+                   const void* data, uint16_t* out) {
+  const std::size_t stride = imageStride(m, w, h, format, type);
+  const std::size_t perImage = std::size_t(w) * std::size_t(h) * std::size_t(componentsOf(format));
+  for (GLint z = 0; z < d; ++z)
+    unpackImage(m, w, h, format, type,
+                static_cast<const uint8_t*>(data) + std::size_t(m.skipImages + z) * stride,
+                out + std::size_t(z) * perImage);
+}
+
+void packImage3D(const PixelStoreModes& m, GLint w, GLint h, GLint d, GLenum format, GLenum type,
+                 const uint16_t* in, void* data) {
+  const std::size_t stride = imageStride(m, w, h, format, type);
+  const std::size_t perImage = std::size_t(w) * std::size_t(h) * std::size_t(componentsOf(format));
+  for (GLint z = 0; z < d; ++z)
+    packImage(m, w, h, format, type, in + std::size_t(z) * perImage,
+              static_cast<uint8_t*>(data) + std::size_t(m.skipImages + z) * stride);
 }
 
 }  // namespace softgl::glu

@@ -49,10 +49,24 @@ void unpackImage(const PixelStoreModes& m, GLint w, GLint h, GLenum format, GLen
                  const void* data, uint16_t* out);
 void packImage(const PixelStoreModes& m, GLint w, GLint h, GLenum format, GLenum type,
                const uint16_t* in, void* data);
+// The same for w x h x d images (imageHeight and skipImages apply; no GL_BITMAP).
+void unpackImage3D(const PixelStoreModes& m, GLint w, GLint h, GLint d, GLenum format, GLenum type,
+                   const void* data, uint16_t* out);
+void packImage3D(const PixelStoreModes& m, GLint w, GLint h, GLint d, GLenum format, GLenum type,
+                 const uint16_t* in, void* data);
+// Bytes from one image to the next: rows per image x padded row bytes.
+std::size_t imageStride(const PixelStoreModes& m, GLint w, GLint h, GLenum format, GLenum type);
+// The bytes from `data` that (un)packImage3D touches, skips included.
+std::size_t imageExtent(const PixelStoreModes& m, GLint w, GLint h, GLint d, GLenum format,
+                        GLenum type);
 
 // Box filter from win x hin to wout x hout (halving exactly when the sizes
 // are half), components interleaved.
 void scaleImage(int components, GLint win, GLint hin, const uint16_t* in, GLint wout, GLint hout,
                 uint16_t* out);
+// The same box filter in 3D (libGLU's scaleInternal3D), which never takes
+// the halving shortcut.
+void scaleImage3D(int components, GLint win, GLint hin, GLint din, const uint16_t* in, GLint wout,
+                  GLint hout, GLint dout, uint16_t* out);
 
 }  // namespace softgl::glu

@@ -21,24 +21,6 @@ namespace softgl::glu {
 
 namespace {
 
-// Restores the unpack modes libGLU changes (all but the image modes).
-class UnpackRestore {
- public:
-  explicit UnpackRestore(const PixelStoreModes& m) : m_(m) {}
-  ~UnpackRestore() {
-    glPixelStorei(GL_UNPACK_ALIGNMENT, m_.alignment);
-    glPixelStorei(GL_UNPACK_SKIP_ROWS, m_.skipRows);
-    glPixelStorei(GL_UNPACK_SKIP_PIXELS, m_.skipPixels);
-    glPixelStorei(GL_UNPACK_ROW_LENGTH, m_.rowLength);
-    glPixelStorei(GL_UNPACK_SWAP_BYTES, m_.swapBytes);
-  }
-  UnpackRestore(const UnpackRestore&) = delete;
-  UnpackRestore& operator=(const UnpackRestore&) = delete;
-
- private:
-  PixelStoreModes m_;
-};
-
 bool inRange(const MipmapRequest& r, GLint level) {
   return r.baseLevel <= level && level <= r.maxLevel;
 }
@@ -64,7 +46,7 @@ GLint buildFrom16(const MipmapRequest& r, bool oneD, GLint firstLevel, GLint las
     return GLU_OUT_OF_MEMORY;
   }
   unpackImage(m, r.width, r.height, r.format, r.type, r.data, image.data());
-  UnpackRestore restore(m);
+  UnpackModesRestore restore(m);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
   glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
   glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
@@ -96,6 +78,40 @@ std::size_t tightBytes(const RawType& t, GLint w, GLint h) {
 }
 
 }  // namespace
+
+// libGLU restores the image modes only after a 3D build, which is the only
+// one to change them; setting them to their own values elsewhere is a no-op.
+UnpackModesRestore::~UnpackModesRestore() {
+  glPixelStorei(GL_UNPACK_ALIGNMENT, m_.alignment);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, m_.skipRows);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, m_.skipPixels);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, m_.rowLength);
+  glPixelStorei(GL_UNPACK_SWAP_BYTES, m_.swapBytes);
+  glPixelStorei(GL_UNPACK_SKIP_IMAGES, m_.skipImages);
+  glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, m_.imageHeight);
+}
+
+RawImage userImage(const MipmapRequest& r, const PixelStoreModes& m, const RawType& t,
+                   bool threeD) {
+  const GLint groupsPerLine = m.rowLength > 0 ? m.rowLength : r.width;
+  std::size_t rowBytes = std::size_t(groupsPerLine) * std::size_t(t.groupBytes);
+  if (rowBytes % std::size_t(m.alignment))
+    rowBytes += std::size_t(m.alignment) - rowBytes % std::size_t(m.alignment);
+  const GLint rows = threeD && m.imageHeight > 0 ? m.imageHeight : r.height;
+  RawImage user;
+  user.width = r.width;
+  user.height = r.height;
+  user.depth = threeD ? r.depth : 1;
+  user.rowBytes = rowBytes;
+  user.imageBytes = std::size_t(rows) * rowBytes;
+  user.data = static_cast<const uint8_t*>(r.data) + std::size_t(m.skipRows) * rowBytes +
+              std::size_t(m.skipPixels) * std::size_t(t.groupBytes) +
+              (threeD ? std::size_t(m.skipImages) * user.imageBytes : 0);
+  user.size = user.imageBytes * std::size_t(user.depth - 1) + rowBytes * std::size_t(r.height - 1) +
+              tightBytes(t, r.width, 1);
+  user.swap = m.swapBytes && t.elementBytes > 1;
+  return user;
+}
 
 GLint checkMipmapArgs(GLenum format, GLenum type) {
   if (!legalFormat(format) || !legalType(type)) return GLU_INVALID_ENUM;
@@ -177,19 +193,8 @@ GLint build2DMipmapLevels(const MipmapRequest& r) {
   const GLint levels = std::max(exactLog2(r.widthPow), exactLog2(r.heightPow)) + r.userLevel;
   const PixelStoreModes m = currentUnpackModes();
   const RawType t = rawTypeOf(r.format, r.type);
-  const GLint groupsPerLine = m.rowLength > 0 ? m.rowLength : r.width;
-  std::size_t rowBytes = std::size_t(groupsPerLine) * std::size_t(t.groupBytes);
-  if (rowBytes % std::size_t(m.alignment))
-    rowBytes += std::size_t(m.alignment) - rowBytes % std::size_t(m.alignment);
-  RawImage user;
-  user.data = static_cast<const uint8_t*>(r.data) + std::size_t(m.skipRows) * rowBytes +
-              std::size_t(m.skipPixels) * std::size_t(t.groupBytes);
-  user.size = rowBytes * std::size_t(r.height - 1) + tightBytes(t, r.width, 1);
-  user.width = r.width;
-  user.height = r.height;
-  user.rowBytes = rowBytes;
-  user.swap = m.swapBytes && t.elementBytes > 1;
-  UnpackRestore restore(m);
+  const RawImage user = userImage(r, m, t, false);
+  UnpackModesRestore restore(m);
   glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
   glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);

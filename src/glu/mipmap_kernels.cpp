@@ -13,7 +13,7 @@
 
 namespace softgl::glu {
 
-namespace {
+namespace kernel {
 
 // float/double -> 32-bit integer as x86-64's cvtt conversions give it
 // (out-of-range values become 0x80000000), which is what libGLU's C
@@ -30,8 +30,9 @@ uint32_t toUint32(double v) {
 // libGLU's byte "swap" macros assemble elements little-endian, which on
 // x86-64 is the native order: its typed kernels never swap (only the
 // GL upload of the user's level does), and the flag only picks code paths.
-uint32_t load(const RawType& t, const RawImage& img, std::size_t at) {
-  if (at + std::size_t(t.elementBytes) > img.size) return 0;  // libGLU reads past with weight 0
+uint32_t load(const RawType& t, const RawImage& img, int64_t at) {
+  // libGLU reads past with weight 0
+  if (at < 0 || std::size_t(at) + std::size_t(t.elementBytes) > img.size) return 0;
   return loadUnsigned(img.data + at, t.elementBytes, false);
 }
 
@@ -40,6 +41,36 @@ float asFloatBits(uint32_t u) {
   std::memcpy(&f, &u, 4);
   return f;
 }
+
+void store(const RawType& t, uint8_t* out, uint32_t v) {
+  storeUnsigned(out, t.elementBytes, false, v);
+}
+
+// Packed pixels: components normalised to float, averaged, rounded back.
+void extractPacked(const PackedLayout& l, uint32_t u, float c[4]) {
+  for (int k = 0; k < l.count; ++k) {
+    const auto [shift, bits] = l.field[std::size_t(k)];
+    const uint32_t max = (1u << bits) - 1;
+    c[k] = static_cast<float>(double((u >> shift) & max) / double(max));
+  }
+}
+
+uint32_t shovePacked(GLenum type, const PackedLayout& l, const float c[4]) {
+  uint32_t u = 0;
+  for (int k = 0; k < l.count; ++k) {
+    const auto [shift, bits] = l.field[std::size_t(k)];
+    const uint32_t max = (1u << bits) - 1;
+    const uint32_t v = shoveComponent(type, c[k], max);
+    u |= (v << shift) & (max << shift);
+  }
+  return u;
+}
+
+}  // namespace kernel
+
+namespace {
+
+using namespace kernel;
 
 // The element value as the box filter weighs it.
 float weightValue(GLenum type, uint32_t u) {
@@ -57,10 +88,6 @@ float weightValue(GLenum type, uint32_t u) {
     default:
       return asFloatBits(u);
   }
-}
-
-void store(const RawType& t, uint8_t* out, uint32_t v) {
-  storeUnsigned(out, t.elementBytes, false, v);
 }
 
 // One output element from four (2x2) or two (one row or column) inputs.
@@ -110,26 +137,6 @@ uint32_t average2(GLenum type, bool swap, uint32_t a, uint32_t b) {
       return u;
     }
   }
-}
-
-// Packed pixels: components normalised to float, averaged, rounded back.
-void extractPacked(const PackedLayout& l, uint32_t u, float c[4]) {
-  for (int k = 0; k < l.count; ++k) {
-    const auto [shift, bits] = l.field[std::size_t(k)];
-    const uint32_t max = (1u << bits) - 1;
-    c[k] = static_cast<float>(double((u >> shift) & max) / double(max));
-  }
-}
-
-uint32_t shovePacked(GLenum type, const PackedLayout& l, const float c[4]) {
-  uint32_t u = 0;
-  for (int k = 0; k < l.count; ++k) {
-    const auto [shift, bits] = l.field[std::size_t(k)];
-    const uint32_t max = (1u << bits) - 1;
-    const uint32_t v = shoveComponent(type, c[k], max);
-    u |= (v << shift) & (max << shift);
-  }
-  return u;
 }
 
 void halvePacked(const RawType& t, const RawImage& in, uint8_t* out) {

@@ -69,4 +69,44 @@ static inline void mip_build_2d(const char* what, GLint internal, int w, int h, 
   mip_build_2d_as(what, internal, w, h, format, type, bytes, seed, 0, 4);
 }
 
+/* Logs every defined level of the bound 3D texture (size and RGBA8 bytes, or format/type with
+ * `bytes` a pixel). */
+static inline void mip_log_levels_3d_as(GLenum format, GLenum type, int bytes) {
+  static GLubyte img[16 * 16 * 16 * 16];
+  for (int level = 0; level < 12; ++level) {
+    GLint whd[3] = {0, 0, 0};
+    glGetTexLevelParameteriv(GL_TEXTURE_3D, level, GL_TEXTURE_WIDTH, &whd[0]);
+    glGetTexLevelParameteriv(GL_TEXTURE_3D, level, GL_TEXTURE_HEIGHT, &whd[1]);
+    glGetTexLevelParameteriv(GL_TEXTURE_3D, level, GL_TEXTURE_DEPTH, &whd[2]);
+    if (whd[0] == 0) break;
+    log_ints("level size", 3, whd);
+    if (whd[0] * whd[1] * whd[2] > 16 * 16 * 16) continue;
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTexImage(GL_TEXTURE_3D, level, format, type, img);
+    log_bytes("level", whd[0] * whd[1] * whd[2] * bytes, img);
+  }
+  log_error("after glGetTexImage");
+}
+
+/* A fresh 3D texture built by gluBuild3DMipmaps from w x h x d pixels of format/type (`bytes`
+ * bytes of pattern), its levels logged as format/type when `same` (`pixel` bytes a pixel),
+ * else as RGBA8. */
+static inline void mip_build_3d_as(const char* what, GLint internal, int w, int h, int d,
+                                   GLenum format, GLenum type, int bytes, unsigned seed, int same,
+                                   int pixel) {
+  static GLubyte data[16 * 16 * 16 * 16];
+  mip_pattern(data, bytes, seed);
+  GLuint tex;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_3D, tex);
+  log_str("build", what);
+  log_int("gluBuild3DMipmaps",
+          gluBuild3DMipmaps(GL_TEXTURE_3D, internal, w, h, d, format, type, data));
+  if (same)
+    mip_log_levels_3d_as(format, type, pixel);
+  else
+    mip_log_levels_3d_as(GL_RGBA, GL_UNSIGNED_BYTE, 4);
+  glDeleteTextures(1, &tex);
+}
+
 #endif

@@ -24,7 +24,22 @@ double toUnsigned(double f, int bits) {
 double toSigned(double f, int bits) {
   const double c = f > -1.0 ? (f < 1.0 ? f : 1.0) : (f <= -1.0 ? -1.0 : 0.0);  // NaN -> 0
   const double max = std::ldexp(1.0, bits - 1) - 1.0;
-  return std::clamp(std::floor((std::ldexp(1.0, bits) - 1.0) * c / 2.0), -max - 1.0, max);
+  // (2^b - 1) f is an exact integer for stored fixed-point values whose maximum
+  // divides 2^b - 1 (b / 255 at 32 bits); the product in double may land an ulp
+  // below it, where the floor would lose a unit: take the integer then.
+  double u = (std::ldexp(1.0, bits) - 1.0) * c;
+  const double n = std::nearbyint(u);
+  if (std::abs(u - n) <= std::abs(u) * 0x1p-50) u = n;
+  return std::clamp(std::floor(u / 2.0), -max - 1.0, max);
+}
+
+// The value a channel of `bits` bits read as float f stands for: k / (2^bits - 1)
+// exactly for fixed-point channels (so that 32-bit types get k's bits
+// replicated, GL 1.5 table 4.7), f itself for float channels (0: absent, 32).
+double storedValue(float f, int bits) {
+  if (bits <= 0 || bits > 16) return f;
+  const double max = std::ldexp(1.0, bits) - 1.0;
+  return std::nearbyint(static_cast<double>(f) * max) / max;
 }
 
 template <typename T>
@@ -99,7 +114,7 @@ void storePacked(const double* v, PixelType t, bool swap, uint8_t* out) {
 }
 
 // The format's components of RGBA colour c, in memory order.
-int colorComponents(PixelFormat f, const std::array<float, 4>& c, bool clamp, double* out) {
+int colorComponents(PixelFormat f, const std::array<double, 4>& c, bool clamp, double* out) {
   const double r = c[0], g = c[1], b = c[2], a = c[3];
   auto lum = [&] {
     const double l = r + g + b;  // GL 1.5 §4.3.2: L = R + G + B, then clamped
@@ -139,20 +154,20 @@ int colorComponents(PixelFormat f, const std::array<float, 4>& c, bool clamp, do
   }
 }
 
-// One row of float RGBA pixels as format f, type t, at out, kPackChunk
-// pixels at a time so that the scratch space does not follow the width.
-void packColorRow(PixelFormat f, PixelType t, bool swap, int width, const float* rgba, bool clamp,
+// One row of RGBA pixels as format f, type t, at out, kPackChunk pixels at a
+// time so that the scratch space does not follow the width.
+void packColorRow(PixelFormat f, PixelType t, bool swap, int width, const double* rgba, bool clamp,
                   uint8_t* out) {
   const auto n = static_cast<std::size_t>(componentCount(f));
   const std::size_t pixel = pixelBytes(f, t);
   std::array<double, 4 * kPackChunk> values;
   for (int i0 = 0; i0 < width; i0 += kPackChunk) {
     const auto count = static_cast<std::size_t>(std::min(kPackChunk, width - i0));
-    const float* in = rgba + 4 * static_cast<std::size_t>(i0);
+    const double* in = rgba + 4 * static_cast<std::size_t>(i0);
     for (std::size_t i = 0; i < count; ++i) {
-      std::array<float, 4> c{in[4 * i], in[4 * i + 1], in[4 * i + 2], in[4 * i + 3]};
+      std::array<double, 4> c{in[4 * i], in[4 * i + 1], in[4 * i + 2], in[4 * i + 3]};
       if (clamp)
-        for (float& ch : c) ch = std::clamp(ch, 0.0f, 1.0f);  // NaN stays, toUnsigned makes it 0
+        for (double& ch : c) ch = std::clamp(ch, 0.0, 1.0);  // NaN stays, toUnsigned makes it 0
       colorComponents(f, c, clamp, &values[i * n]);
     }
     uint8_t* at = out + static_cast<std::size_t>(i0) * pixel;
@@ -200,7 +215,7 @@ std::size_t rowStride(PixelFormat f, PixelType t, const PackLayout& layout, int 
 }
 
 void packColor(PixelFormat f, PixelType t, const PackLayout& layout, int w, int h, int d,
-               const float* rgba, bool clamp, void* dest) {
+               const double* rgba, bool clamp, void* dest) {
   if (w <= 0 || h <= 0 || d <= 0 || !dest) return;
   const std::size_t stride = rowStride(f, t, layout, w);
   const std::size_t image =
@@ -234,7 +249,11 @@ void readPixels(const Framebuffer& fb, const PixelRect& rect, PixelFormat format
   const bool clamp = clampColor || type != PixelType::Float;
   const bool index = format == PixelFormat::Stencil;
   const double depthScale = fb.depth.bits > 0 ? 1.0 / static_cast<double>(fb.depth.maxValue()) : 0;
+  const bool transferred = colour && transfer && !transfer->colorIsIdentity();
+  const ColorBuffer& cb = fb.readBuffer();
+  const std::array<int, 4> bits{cb.redBits(), cb.greenBits(), cb.blueBits(), cb.alphaBits()};
   std::array<float, 4 * kPackChunk> rgba;
+  std::array<double, 4 * kPackChunk> exact;
   std::array<double, kPackChunk> values;
   std::array<uint32_t, kPackChunk> indices;
   for (int row = 0; row < rect.height; ++row) {
@@ -255,8 +274,10 @@ void readPixels(const Framebuffer& fb, const PixelRect& rect, PixelFormat format
                      : std::array<float, 4>{};
           std::copy(c.begin(), c.end(), &rgba[4 * static_cast<std::size_t>(i)]);
         }
-        if (transfer && !transfer->colorIsIdentity()) transferColor(*transfer, rgba.data(), n);
-        packColorRow(format, type, layout.swapBytes, count, rgba.data(), clamp, out);
+        if (transferred) transferColor(*transfer, rgba.data(), n);
+        for (std::size_t k = 0; k < 4 * n; ++k)
+          exact[k] = transferred ? static_cast<double>(rgba[k]) : storedValue(rgba[k], bits[k % 4]);
+        packColorRow(format, type, layout.swapBytes, count, exact.data(), clamp, out);
         continue;
       }
       for (int i = 0; i < count; ++i) {

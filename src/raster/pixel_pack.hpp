@@ -87,14 +87,14 @@ void readPixels(const Framebuffer& fb, const PixelRect& rect, PixelFormat format
                 const PackLayout& layout, bool clampColor, void* dest,
                 const PixelTransfer* transfer = nullptr);
 
-// The inverse of unpackColor: packs w x h x d float RGBA pixels (rgba[4 * i],
+// The inverse of unpackColor: packs w x h x d RGBA pixels (rgba[4 * i],
 // i = (image * h + row) * w + column) as colour format f, type t. Fixed-point
 // types clamp to [0,1] (§4.3.2, so signed types never see negative values);
 // the float type clamps only when `clamp`. LUMINANCE is
 // R + G + B (§4.3.2), clamped as the components are. Only the rectangle's
 // bytes are written, never row padding.
 void packColor(PixelFormat f, PixelType t, const PackLayout& layout, int w, int h, int d,
-               const float* rgba, bool clamp, void* dest);
+               const double* rgba, bool clamp, void* dest);
 
 // Packs a width x height bitmap (rows bottom first, srcRowBytes apart, bit 7
 // of byte 0 = x 0) as GL_COLOR_INDEX/GL_BITMAP data; only the rectangle's

@@ -157,10 +157,9 @@ void storeTexels(const InternalFormat& f, const float* in, std::size_t count, ui
   }
 }
 
-void loadTexels(const InternalFormat& f, const uint8_t* t, std::size_t count, float* out) {
-  constexpr float k = 1.0f / 255.0f;
+void loadTexels(const InternalFormat& f, const uint8_t* t, std::size_t count, double* out) {
   for (std::size_t i = 0; i < count; ++i, t += 4, out += 4) {
-    const float r = t[0] * k, g = t[1] * k, b = t[2] * k, a = t[3] * k;
+    const double r = t[0] / 255.0, g = t[1] / 255.0, b = t[2] / 255.0, a = t[3] / 255.0;
     switch (f.base) {
       case TexBaseFormat::Alpha:
         out[0] = out[1] = out[2] = 0;

@@ -25,6 +25,7 @@ std::optional<InternalFormat> internalFormatOf(GLenum internalFormat);
 // the format's bits and expands to the sampler's convention (texture_image.hpp).
 void storeTexels(const InternalFormat& f, const float* rgba, std::size_t count, uint8_t* out);
 // The inverse for glGetTexImage: GL 1.5 table 6.1 (L -> (L,0,0,1), I -> (I,0,0,1), ...).
-void loadTexels(const InternalFormat& f, const uint8_t* texels, std::size_t count, float* rgba);
+// Doubles, so that a stored byte b reaches the 32-bit types as exactly b / 255.
+void loadTexels(const InternalFormat& f, const uint8_t* texels, std::size_t count, double* rgba);
 
 }  // namespace softgl::state

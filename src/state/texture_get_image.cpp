@@ -37,7 +37,7 @@ void getTexImage(Context& ctx, GLenum target, GLint level, GLenum format, GLenum
   if ((*pf == raster::PixelFormat::Depth) != depth) return ctx.setError(GL_INVALID_OPERATION);
   const std::size_t n = static_cast<std::size_t>(im.width) * static_cast<std::size_t>(im.height) *
                         static_cast<std::size_t>(im.depth);
-  std::vector<float> rgba;
+  std::vector<double> rgba;
   try {
     rgba.resize(4 * n);
   } catch (const std::bad_alloc&) {

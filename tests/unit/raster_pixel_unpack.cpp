@@ -11,6 +11,7 @@
 
 #include "raster/pixel_pack.hpp"
 #include "raster/pixel_unpack.hpp"
+#include "raster_test_util.hpp"
 
 namespace softgl::raster {
 namespace {
@@ -313,7 +314,8 @@ TEST(RasterPixelPackColor, RoundTripsEveryTypeThroughFloat) {
       pl.skipPixels = ul.skipPixels;
       pl.swapBytes = ul.swapBytes;
       std::vector<uint8_t> dst(n, 0xEE);
-      packColor(f, t, pl, w, h, 1, rgba.data(), false, dst.data());
+      const std::vector<double> wide(rgba.begin(), rgba.end());
+      packColor(f, t, pl, w, h, 1, wide.data(), false, dst.data());
       const size_t stride = rowStride(f, t, pl, w), pixel = pixelBytes(f, t);
       for (size_t i = 0; i < n; ++i) {
         const size_t col = i % stride;
@@ -326,7 +328,7 @@ TEST(RasterPixelPackColor, RoundTripsEveryTypeThroughFloat) {
 }
 
 TEST(RasterPixelPackColor, LuminanceSumsAndClampsFixedPoint) {
-  const std::vector<float> rgba = {0.25f, 0.25f, 0.25f, 0.5f, 0.5f, 0.5f, 0.5f, 2.0f};
+  const std::vector<double> rgba = {0.25, 0.25, 0.25, 0.5, 0.5, 0.5, 0.5, 2.0};
   PackLayout l;
   l.alignment = 1;
   std::vector<uint8_t> out(4);
@@ -344,10 +346,51 @@ TEST(RasterPixelPackColor, ImagesUseImageHeightAndSkipImages) {
   l.alignment = 1;
   l.imageHeight = 2;
   l.skipImages = 1;
-  const std::vector<float> rgba = {1, 0, 0, 1, 0.2f, 0, 0, 1};  // 1 x 1 x 2
+  const std::vector<double> rgba = {1, 0, 0, 1, 0.2, 0, 0, 1};  // 1 x 1 x 2
   std::vector<uint8_t> out(6, 0xEE);
   packColor(F::Red, T::UByte, l, 1, 1, 2, rgba.data(), false, out.data());
   EXPECT_EQ(out, (std::vector<uint8_t>{0xEE, 0xEE, 255, 0xEE, 51, 0xEE}));
+}
+
+// GL 1.5 table 4.7: c * (2^32 - 1) for c = k / 255 is k's byte replicated, and
+// the signed conversion floor(c * (2^32 - 1) / 2) that value halved; both exact.
+TEST(RasterPixelPackColor, ThirtyTwoBitTypesAreExactForStoredBytes) {
+  std::vector<double> rgba(4 * 256);
+  for (std::size_t k = 0; k < 256; ++k)
+    for (std::size_t c = 0; c < 4; ++c) rgba[4 * k + c] = static_cast<double>(k) / 255.0;
+  PackLayout l;
+  std::vector<uint32_t> u(256);
+  std::vector<int32_t> s(256);
+  packColor(F::Red, T::UInt, l, 256, 1, 1, rgba.data(), true, u.data());
+  packColor(F::Alpha, T::Int, l, 256, 1, 1, rgba.data(), true, s.data());
+  for (uint32_t k = 0; k < 256; ++k) {
+    EXPECT_EQ(u[k], k * 0x01010101u) << k;
+    EXPECT_EQ(s[k], static_cast<int32_t>(k * 0x01010101u >> 1)) << k;
+  }
+}
+
+TEST(RasterPixelPackColor, ReadPixelsThirtyTwoBitTypesAreExact) {
+  test::TestFramebuffer rgba8(256, 1);
+  for (std::size_t k = 0; k < 256; ++k)
+    for (std::size_t c = 0; c < 4; ++c) rgba8.memory[4 * k + c] = static_cast<uint8_t>(k);
+  PackLayout l;
+  std::vector<uint32_t> u(256);
+  std::vector<int32_t> s(256);
+  readPixels(rgba8.fb, {0, 0, 256, 1}, F::Green, T::UInt, l, true, u.data());
+  readPixels(rgba8.fb, {0, 0, 256, 1}, F::Blue, T::Int, l, true, s.data());
+  for (uint32_t k = 0; k < 256; ++k) {
+    EXPECT_EQ(u[k], k * 0x01010101u) << k;
+    EXPECT_EQ(s[k], static_cast<int32_t>(k * 0x01010101u >> 1)) << k;
+  }
+  // 5-bit red: round(k / 31 * (2^32 - 1)), computed here in integers.
+  test::TestFramebuffer rgb565(32, 1, ColorFormat::RGB565);
+  for (uint16_t k = 0; k < 32; ++k) {
+    const auto v = static_cast<uint16_t>(k << 11);
+    std::memcpy(&rgb565.memory[2 * k], &v, 2);
+  }
+  readPixels(rgb565.fb, {0, 0, 32, 1}, F::Red, T::UInt, l, true, u.data());
+  for (uint64_t k = 0; k < 32; ++k)
+    EXPECT_EQ(u[k], static_cast<uint32_t>((k * 0xFFFFFFFFull * 2 + 31) / 62)) << k;
 }
 
 }  // namespace

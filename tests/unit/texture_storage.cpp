@@ -57,12 +57,12 @@ TEST(TextureStorage, UnknownInternalFormats) {
 TEST(TextureStorage, GetTexImageConvention) {
   const auto f = internalFormatOf(GL_LUMINANCE_ALPHA);
   const uint8_t t[4] = {51, 51, 51, 204};
-  float rgba[4];
+  double rgba[4];
   loadTexels(*f, t, 1, rgba);
-  EXPECT_FLOAT_EQ(rgba[0], 0.2f);
-  EXPECT_FLOAT_EQ(rgba[1], 0.0f);
-  EXPECT_FLOAT_EQ(rgba[2], 0.0f);
-  EXPECT_FLOAT_EQ(rgba[3], 0.8f);
+  EXPECT_EQ(rgba[0], 51 / 255.0);  // exactly the stored byte's value
+  EXPECT_EQ(rgba[1], 0.0);
+  EXPECT_EQ(rgba[2], 0.0);
+  EXPECT_EQ(rgba[3], 204 / 255.0);
 }
 
 TextureObject objectWith(int target, std::initializer_list<std::array<int, 3>> sizes) {

@@ -6,6 +6,7 @@
 #include <GL/gl.h>
 /* after gl.h, which Mesa's glext.h needs first */
 #include <GL/glext.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "case.h"
@@ -217,6 +218,34 @@ static inline int tex_mag_case(int argc, char** argv, GLenum mag) {
   glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, &v);
   log_int("GL_TEXTURE_MAG_FILTER", v);
   return case_finish();
+}
+
+/* The glGetTexImage readback cases' texture: a 4 x 2 GL_RGBA8 image whose bytes include 0, 255,
+ * 0xF9 (whose 32-bit replication float arithmetic misses) and values between, uploaded with
+ * byte alignment for unpack and pack. */
+static inline void tex_readback_upload(void) {
+  static const GLubyte src[32] = {0xF9, 0x00, 0xFF, 0x80, 0x7F, 0x01, 0xFE, 0x40, 0x12, 0x34, 0x56,
+                                  0x78, 0x9A, 0xBC, 0xDE, 0xF0, 0x03, 0x3F, 0xC1, 0x0F, 0xAA, 0x55,
+                                  0xE7, 0x18, 0x08, 0x10, 0x20, 0xC0, 0xFF, 0xFF, 0xFF, 0xFF};
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 4, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, src);
+  log_error("upload");
+}
+
+/* Logs n (at most 48) elements of `bytes` (1, 2 or 4) bytes each as hexadecimal, so that no
+ * wide integer is compared with the log tolerance. */
+static inline void tex_log_hex(const char* name, int n, int bytes, const void* p) {
+  char line[48 * 9 + 1];
+  int at = 0;
+  for (int i = 0; i < n && at < (int)sizeof line - 10; ++i) {
+    unsigned v = 0;
+    if (bytes == 1) v = ((const GLubyte*)p)[i];
+    if (bytes == 2) v = ((const GLushort*)p)[i];
+    if (bytes == 4) v = ((const GLuint*)p)[i];
+    at += snprintf(line + at, sizeof line - (size_t)at, " %0*x", 2 * bytes, v);
+  }
+  log_str(name, line);
 }
 
 #endif

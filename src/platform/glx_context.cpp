@@ -60,7 +60,7 @@ GLXContext create(DisplayInfo& info, const __GLXFBConfigRec& config, GLXContext 
   // GLX 1.4 §3.3.7: display lists and texture objects are shared (and
   // buffer objects, GL 1.5 appendix D).
   if (share) {
-    ctx->gl.lists.lists = share->gl.lists.lists;
+    ctx->gl.lists.table = share->gl.lists.table;
     ctx->gl.texture.objects.names = share->gl.texture.objects.names;
     ctx->gl.buffers.names = share->gl.buffers.names;
   }

@@ -81,7 +81,7 @@ OSMesaContext createContext(const ContextRequest& r, OSMesaContext share) {
   ctx->framebuffer.stencil.bits = config.stencilBits;
   ctx->framebuffer.accum.bits = config.accumBits;
   if (share) {  // display lists, texture objects and buffer objects (GL 1.5 appendix D)
-    ctx->gl.lists.lists = share->gl.lists.lists;
+    ctx->gl.lists.table = share->gl.lists.table;
     ctx->gl.texture.objects.names = share->gl.texture.objects.names;
     ctx->gl.buffers.names = share->gl.buffers.names;
   }

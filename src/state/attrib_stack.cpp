@@ -31,9 +31,12 @@ void restoreTextureBindings(Context& ctx, const AttribFrame& f) {
   for (size_t u = 0; u < f.textureBound.size(); ++u) {
     for (size_t t = 0; t < f.textureBound[u].size(); ++t) {
       std::shared_ptr<TextureObject> obj = f.textureBound[u][t];
-      const auto& named = s.names->named;
-      const auto it = named.find(obj->name);
-      const bool alive = obj->name == 0 || (it != named.end() && it->second == obj);
+      bool alive = obj->name == 0;
+      if (!alive) {
+        const std::lock_guard<std::mutex> lock(s.names->mutex);
+        const auto it = s.names->named.find(obj->name);
+        alive = it != s.names->named.end() && it->second == obj;
+      }
       if (!alive) obj = s.defaults[t];
       obj->params = f.textureParams[u][t];
       s.units[u].bound[t] = std::move(obj);

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <memory>
+#include <mutex>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -26,8 +27,11 @@ struct BufferObject {
 
 // Buffer objects are shared between contexts that share display lists
 // (GL 1.5 appendix D); names from glGenBuffers are reserved until deleted
-// and become objects when first bound.
+// and become objects when first bound. Contexts sharing it may be current in
+// different threads: every access to the tables holds `mutex` (a buffer's
+// contents are the application's to synchronise, GL 1.5 appendix D).
 struct BufferNamespace {
+  std::mutex mutex;
   std::unordered_map<GLuint, std::unique_ptr<BufferObject>> objects;
   std::unordered_set<GLuint> reserved;  // generated, not yet bound
 };

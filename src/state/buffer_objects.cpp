@@ -28,9 +28,10 @@ GLuint* bindingFor(Context& ctx, GLenum target) {
 }
 
 BufferObject* findObject(Context& ctx, GLuint name) {
-  auto& objects = ctx.buffers.names->objects;
-  const auto it = objects.find(name);
-  return it == objects.end() ? nullptr : it->second.get();
+  BufferNamespace& ns = *ctx.buffers.names;
+  const std::lock_guard<std::mutex> lock(ns.mutex);
+  const auto it = ns.objects.find(name);
+  return it == ns.objects.end() ? nullptr : it->second.get();
 }
 
 // The object bound to target, or null after raising the error: an unknown
@@ -84,9 +85,10 @@ bool rangeOk(Context& ctx, const BufferObject& obj, GLintptr offset, GLsizeiptr 
 
 const BufferObject* findBuffer(const Context& ctx, GLuint name) {
   if (name == 0) return nullptr;
-  const auto& objects = ctx.buffers.names->objects;
-  const auto it = objects.find(name);
-  return it == objects.end() ? nullptr : it->second.get();
+  BufferNamespace& ns = *ctx.buffers.names;
+  const std::lock_guard<std::mutex> lock(ns.mutex);
+  const auto it = ns.objects.find(name);
+  return it == ns.objects.end() ? nullptr : it->second.get();
 }
 
 void genBuffers(Context& ctx, GLsizei n, GLuint* buffers) {
@@ -94,6 +96,7 @@ void genBuffers(Context& ctx, GLsizei n, GLuint* buffers) {
   if (n < 0) return ctx.setError(GL_INVALID_VALUE);
   if (!buffers || n == 0) return;
   BufferNamespace& ns = *ctx.buffers.names;
+  const std::lock_guard<std::mutex> lock(ns.mutex);
   if (static_cast<size_t>(n) > kMaxBufferNames - ns.objects.size() - ns.reserved.size())
     return ctx.setError(GL_OUT_OF_MEMORY);
   // The lowest unused names, in increasing order.
@@ -113,10 +116,13 @@ void deleteBuffers(Context& ctx, GLsizei n, const GLuint* buffers) {
   for (GLsizei i = 0; i < n; ++i) {
     const GLuint name = buffers[i];
     if (name == 0) continue;
-    ns.reserved.erase(name);
+    {
+      const std::lock_guard<std::mutex> lock(ns.mutex);
+      ns.reserved.erase(name);
+      if (ns.objects.erase(name) == 0) continue;
+    }
     // Deleting a bound (or mapped) buffer unbinds it from this context's
     // bindings, the arrays' included, and unmaps it (§2.9).
-    if (ns.objects.erase(name) == 0) continue;
     if (ctx.buffers.arrayBuffer == name) ctx.buffers.arrayBuffer = 0;
     if (ctx.buffers.elementArrayBuffer == name) ctx.buffers.elementArrayBuffer = 0;
     detachArrays(ctx, name);
@@ -132,14 +138,17 @@ void bindBuffer(Context& ctx, GLenum target, GLuint buffer) {
   if (rejectInsideBeginEnd(ctx)) return;
   GLuint* binding = bindingFor(ctx, target);
   if (!binding) return ctx.setError(GL_INVALID_ENUM);
-  if (buffer != 0 && !findObject(ctx, buffer)) {
+  if (buffer != 0) {
     // Any unused name becomes a new, empty object (§2.9: names need not
     // come from glGenBuffers).
     BufferNamespace& ns = *ctx.buffers.names;
-    if (ns.objects.size() + ns.reserved.size() >= kMaxBufferNames)
-      return ctx.setError(GL_OUT_OF_MEMORY);
-    ns.reserved.erase(buffer);
-    ns.objects.emplace(buffer, std::make_unique<BufferObject>());
+    const std::lock_guard<std::mutex> lock(ns.mutex);
+    if (!ns.objects.count(buffer)) {
+      if (ns.objects.size() + ns.reserved.size() >= kMaxBufferNames)
+        return ctx.setError(GL_OUT_OF_MEMORY);
+      ns.reserved.erase(buffer);
+      ns.objects.emplace(buffer, std::make_unique<BufferObject>());
+    }
   }
   *binding = buffer;
 }

@@ -4,6 +4,7 @@
 // time, as GL requires), executed against the context when the list is called.
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <unordered_map>
 #include <vector>
 
@@ -18,11 +19,18 @@ struct DisplayList {
   std::vector<ListCommand> commands;
 };
 
+// Defined lists, shared between contexts created with a share context
+// (OSMesaCreateContextExt's sharelist, GLX share lists), which may be current
+// in different threads: every access to `lists` holds `mutex`. A list is held
+// by pointer, so that a glCallList keeps running it after another context
+// replaced or deleted it. A name from glGenLists maps to null (an empty list).
+struct ListTable {
+  std::mutex mutex;
+  std::unordered_map<GLuint, std::shared_ptr<const DisplayList>> lists;
+};
+
 struct ListState {
-  // Defined lists (possibly empty), shared between contexts created with a
-  // share context (OSMesaCreateContextExt's sharelist, GLX share lists).
-  std::shared_ptr<std::unordered_map<GLuint, DisplayList>> lists =
-      std::make_shared<std::unordered_map<GLuint, DisplayList>>();
+  std::shared_ptr<ListTable> table = std::make_shared<ListTable>();
   bool compiling = false;
   GLenum compileMode = GL_COMPILE;  // GL_COMPILE or GL_COMPILE_AND_EXECUTE
   GLuint compilingName = 0;

@@ -38,7 +38,12 @@ void endList(Context& ctx) {
   // The new list replaces the old one only now (§5.4: a list being compiled
   // does not exist until EndList), even if glDeleteLists removed the name
   // meanwhile.
-  (*ctx.lists.lists)[ctx.lists.compilingName] = std::move(ctx.lists.pending);
+  auto list = std::make_shared<const DisplayList>(std::move(ctx.lists.pending));
+  {
+    ListTable& table = *ctx.lists.table;
+    const std::lock_guard<std::mutex> lock(table.mutex);
+    table.lists[ctx.lists.compilingName] = std::move(list);
+  }
   ctx.lists.pending = DisplayList{};
   ctx.lists.compiling = false;
   ctx.lists.compileMode = GL_COMPILE;
@@ -47,14 +52,16 @@ void endList(Context& ctx) {
 
 void callList(Context& ctx, GLuint list) {
   if (ctx.lists.callDepth >= kMaxListNesting) return;
-  // Hold the table: a shared context may not swap it, but keep it alive
-  // for the duration of the call regardless.
-  const std::shared_ptr<std::unordered_map<GLuint, DisplayList>> table = ctx.lists.lists;
-  const auto it = table->find(list);
-  if (it == table->end()) return;
-  // No command that can erase a list (glDeleteLists, glEndList) is ever
-  // compiled, so the list outlives its own execution.
-  const DisplayList& dl = it->second;
+  std::shared_ptr<const DisplayList> held;
+  {
+    ListTable& table = *ctx.lists.table;
+    const std::lock_guard<std::mutex> lock(table.mutex);
+    const auto it = table.lists.find(list);
+    if (it == table.lists.end() || !it->second) return;
+    held = it->second;
+  }
+  // Held, the list outlives its execution whatever another context does.
+  const DisplayList& dl = *held;
   ++ctx.lists.callDepth;
   for (const ListCommand& cmd : dl.commands) cmd(ctx);
   --ctx.lists.callDepth;
@@ -170,7 +177,9 @@ GLuint genLists(Context& ctx, GLsizei range) {
     return 0;
   }
   if (range == 0) return 0;
-  auto& table = *ctx.lists.lists;
+  ListTable& lists = *ctx.lists.table;
+  const std::lock_guard<std::mutex> lock(lists.mutex);
+  auto& table = lists.lists;
   const uint64_t count = static_cast<uint64_t>(range);
   // First fit from name 1: restart past any used name inside the candidate block.
   uint64_t first = 1;
@@ -198,7 +207,9 @@ void deleteLists(Context& ctx, GLuint list, GLsizei range) {
     ctx.setError(GL_INVALID_VALUE);
     return;
   }
-  auto& table = *ctx.lists.lists;
+  ListTable& lists = *ctx.lists.table;
+  const std::lock_guard<std::mutex> lock(lists.mutex);
+  auto& table = lists.lists;
   const uint64_t first = list;
   const uint64_t last = std::min<uint64_t>(first + static_cast<uint64_t>(range), 0x100000000ull);
   if (last - first > table.size()) {
@@ -211,7 +222,9 @@ void deleteLists(Context& ctx, GLuint list, GLsizei range) {
 
 GLboolean isList(Context& ctx, GLuint list) {
   if (rejectInsideBeginEnd(ctx)) return GL_FALSE;
-  return ctx.lists.lists->count(list) ? GL_TRUE : GL_FALSE;
+  ListTable& table = *ctx.lists.table;
+  const std::lock_guard<std::mutex> lock(table.mutex);
+  return table.lists.count(list) ? GL_TRUE : GL_FALSE;
 }
 
 }  // namespace softgl::state

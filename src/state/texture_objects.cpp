@@ -19,11 +19,12 @@ std::shared_ptr<TextureObject> newObject(GLuint name, int target) {
 }
 
 // The named object, or null for 0 and names that are not textures.
-TextureObject* namedObject(Context& ctx, GLuint name) {
+std::shared_ptr<TextureObject> namedObject(Context& ctx, GLuint name) {
   if (name == 0) return nullptr;
-  const auto& named = ctx.texture.objects.names->named;
-  const auto it = named.find(name);
-  return it == named.end() ? nullptr : it->second.get();
+  TextureNamespace& ns = *ctx.texture.objects.names;
+  const std::lock_guard<std::mutex> lock(ns.mutex);
+  const auto it = ns.named.find(name);
+  return it == ns.named.end() ? nullptr : it->second;
 }
 
 }  // namespace
@@ -61,7 +62,9 @@ void genTextures(Context& ctx, GLsizei n, GLuint* names) {
   if (rejectInsideBeginEnd(ctx)) return;
   if (n < 0) return ctx.setError(GL_INVALID_VALUE);
   if (n == 0 || names == nullptr) return;
-  auto& named = ctx.texture.objects.names->named;
+  TextureNamespace& ns = *ctx.texture.objects.names;
+  const std::lock_guard<std::mutex> lock(ns.mutex);
+  auto& named = ns.named;
   // Unused names in increasing order, from one past the largest name in use.
   GLuint next = named.empty() ? 1 : named.rbegin()->first + 1;
   for (GLsizei i = 0; i < n; ++i) {
@@ -76,6 +79,7 @@ void deleteTextures(Context& ctx, GLsizei n, const GLuint* names) {
   if (n < 0) return ctx.setError(GL_INVALID_VALUE);
   if (names == nullptr) return;
   TextureObjectState& s = ctx.texture.objects;
+  const std::lock_guard<std::mutex> lock(s.names->mutex);
   for (GLsizei i = 0; i < n; ++i) {
     if (names[i] == 0) continue;
     auto& named = s.names->named;
@@ -103,6 +107,7 @@ void bindTexture(Context& ctx, GLenum target, GLuint name) {
   if (name == 0) {
     obj = s.defaults[static_cast<size_t>(t)];
   } else {
+    const std::lock_guard<std::mutex> lock(s.names->mutex);
     std::shared_ptr<TextureObject>& slot = s.names->named[name];
     if (!slot) slot = newObject(name, t);
     // A name keeps the target it was first bound to.
@@ -128,7 +133,7 @@ void prioritizeTextures(Context& ctx, GLsizei n, const GLuint* names, const GLfl
   if (names == nullptr || priorities == nullptr) return;
   for (GLsizei i = 0; i < n; ++i) {
     // Names that are not textures (and 0) are ignored silently.
-    if (TextureObject* obj = namedObject(ctx, names[i])) {
+    if (const std::shared_ptr<TextureObject> obj = namedObject(ctx, names[i])) {
       const float p = priorities[i];
       obj->params.priority = p == p ? std::clamp(p, 0.0f, 1.0f) : 0.0f;
     }

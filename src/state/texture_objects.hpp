@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "raster/texture_image.hpp"
@@ -67,7 +68,11 @@ struct TextureUnitBinding {
 // Named texture objects, shared between contexts that share display lists
 // (GLX 1.4 §3.3.7, OSMesaCreateContextExt's sharelist); a generated name that
 // was never bound maps to null. The default objects (name 0) are per context.
+// Contexts sharing it may be current in different threads: every access to
+// `named` holds `mutex` (what an object holds is the application's to
+// synchronise, as GL 1.5 appendix D leaves it).
 struct TextureNamespace {
+  std::mutex mutex;
   std::map<GLuint, std::shared_ptr<TextureObject>> named;
 };
 

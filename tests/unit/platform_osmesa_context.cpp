@@ -110,8 +110,8 @@ TEST(PlatformOSMesaContext, ShareListSharesListsTexturesAndBuffers) {
   OSMesaContext b = OSMesaCreateContext(OSMESA_RGBA, a);
   OSMesaContext c = OSMesaCreateContext(OSMESA_RGBA, nullptr);
   ASSERT_TRUE(a && b && c);
-  EXPECT_EQ(a->gl.lists.lists, b->gl.lists.lists);
-  EXPECT_NE(a->gl.lists.lists, c->gl.lists.lists);
+  EXPECT_EQ(a->gl.lists.table, b->gl.lists.table);
+  EXPECT_NE(a->gl.lists.table, c->gl.lists.table);
   EXPECT_EQ(a->gl.texture.objects.names, b->gl.texture.objects.names);
   EXPECT_NE(a->gl.texture.objects.names, c->gl.texture.objects.names);
   EXPECT_EQ(a->gl.buffers.names, b->gl.buffers.names);
@@ -120,7 +120,7 @@ TEST(PlatformOSMesaContext, ShareListSharesListsTexturesAndBuffers) {
   EXPECT_TRUE(a->gl.texture.objects.shared());
   EXPECT_FALSE(c->gl.texture.objects.shared());
   OSMesaDestroyContext(a);  // b keeps the table alive
-  EXPECT_EQ(b->gl.lists.lists.use_count(), 1);
+  EXPECT_EQ(b->gl.lists.table.use_count(), 1);
   OSMesaDestroyContext(b);
   OSMesaDestroyContext(c);
 }

@@ -15,12 +15,17 @@ using apitest::error;
 using apitest::getInt;
 using apitest::TestContext;
 
+// Installs `dl` as list `name`, as glEndList does.
+void defineList(Context& ctx, GLuint name, DisplayList dl) {
+  ctx.lists.table->lists[name] = std::make_shared<const DisplayList>(std::move(dl));
+}
+
 // Defines list `name` as one command that logs the name; a test reads the
 // log to see which lists ran, in which order.
 void defineLoggingList(Context& ctx, GLuint name, std::vector<GLuint>& log) {
   DisplayList dl;
   dl.commands.emplace_back([name, &log](Context&) { log.push_back(name); });
-  (*ctx.lists.lists)[name] = std::move(dl);
+  defineList(ctx, name, std::move(dl));
 }
 
 std::array<float, 4> currentColor() {
@@ -72,7 +77,7 @@ TEST(StateLists, NestingStopsAtSixtyFourLevels) {
   DisplayList dl;
   dl.commands.emplace_back([&runs](Context&) { ++runs; });
   dl.commands.emplace_back([](Context& c) { callList(c, 1); });  // calls itself
-  (*t.ctx.lists.lists)[1] = std::move(dl);
+  defineList(t.ctx, 1, std::move(dl));
   glCallList(1);
   EXPECT_EQ(runs, 64);
   EXPECT_EQ(t.ctx.lists.callDepth, 0);
@@ -87,8 +92,12 @@ TEST(StateLists, CallListIsRecordedByName) {
   glCallList(1);
   glEndList();
   EXPECT_TRUE(log.empty());
-  defineLoggingList(t.ctx, 1, log);  // redefined after list 2 was compiled
-  (*t.ctx.lists.lists)[1].commands.emplace_back([&log](Context&) { log.push_back(100); });
+  {  // redefined after list 2 was compiled
+    DisplayList dl;
+    dl.commands.emplace_back([&log](Context&) { log.push_back(1); });
+    dl.commands.emplace_back([&log](Context&) { log.push_back(100); });
+    defineList(t.ctx, 1, std::move(dl));
+  }
   glCallList(2);
   EXPECT_EQ(log, (std::vector<GLuint>{1, 100}));
   glDeleteLists(1, 1);
@@ -283,7 +292,7 @@ TEST(StateLists, NonCompiledCommandsExecuteImmediately) {
   EXPECT_NE(generated, 0u);
   EXPECT_EQ(glIsEnabled(GL_VERTEX_ARRAY), GL_TRUE);
   EXPECT_EQ(getInt(GL_VERTEX_ARRAY_SIZE), 2);
-  EXPECT_TRUE((*t.ctx.lists.lists)[1].commands.empty());  // none of them recorded
+  EXPECT_TRUE(t.ctx.lists.table->lists.at(1)->commands.empty());  // none of them recorded
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glDisableClientState(GL_VERTEX_ARRAY);
   glCallList(1);
@@ -327,7 +336,7 @@ TEST(StateLists, CompiledDrawArraysReadsTheArraysAtCompileTime) {
 TEST(StateLists, SharedTableIsSeenByBothContexts) {
   TestContext t;
   Context other{ContextConfig{}};
-  other.lists.lists = t.ctx.lists.lists;  // what a share list does
+  other.lists.table = t.ctx.lists.table;  // what a share list does
   glNewList(9, GL_COMPILE);
   glEndList();
   setCurrentContext(&other);

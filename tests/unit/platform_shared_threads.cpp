@@ -16,7 +16,7 @@
 
 namespace {
 
-constexpr int kRounds = 400;
+constexpr int kRounds = 4000;
 
 // One thread's work; returns the number of rounds whose checks held.
 int churn(OSMesaContext ctx, int seed) {
@@ -62,7 +62,9 @@ int churn(OSMesaContext ctx, int seed) {
     glDeleteBuffers(2, buf);
     glDeleteLists(list, 2);
     glDeleteTextures(3, tex);
-    good += ok && !glIsTexture(tex[1]) && !glIsList(list) && !glIsBuffer(buf[0]);
+    // (Whether the names are gone is checked at the end: the other thread
+    // may take a freed name at once.)
+    good += ok;
   }
   OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
   return good;

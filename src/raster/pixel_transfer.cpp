@@ -74,4 +74,9 @@ void indexToRgba(const PixelTransfer& t, const uint32_t* index, std::size_t coun
   }
 }
 
+void colorIndexToRgba(const PixelTransfer& t, uint32_t* index, std::size_t count, float* rgba) {
+  transferIndex(t, false, index, count);
+  indexToRgba(t, index, count, rgba);
+}
+
 }  // namespace softgl::raster

@@ -60,5 +60,9 @@ void transferIndex(const PixelTransfer& t, bool stencil, uint32_t* index, std::s
 // Colour indices in an RGBA context (after transferIndex): RGBA from the
 // I_TO_R/G/B/A maps, the index masked by each map's size - 1.
 void indexToRgba(const PixelTransfer& t, const uint32_t* index, std::size_t count, float* rgba);
+// Both for colour index groups in an RGBA context (glDrawPixels and texture
+// images of GL_COLOR_INDEX, §3.6.5): shift and offset, then the I_TO_* maps,
+// whatever GL_MAP_COLOR says. `index` is changed.
+void colorIndexToRgba(const PixelTransfer& t, uint32_t* index, std::size_t count, float* rgba);
 
 }  // namespace softgl::raster

@@ -42,6 +42,12 @@ Strides strides(PixelFormat f, PixelType t, const UnpackLayout& l, int w, int h)
   return s;
 }
 
+// Bytes from one bitmap row to the next (a row holds rowLength or w bits).
+std::size_t bitmapStride(const UnpackLayout& l, int w) {
+  const std::size_t rowBits = l.rowLength > 0 ? size(l.rowLength) : size(w);
+  return alignedRowBytes((rowBits + 7) / 8, 1, 1, size(l.alignment));
+}
+
 const uint8_t* rowAt(const void* data, const Strides& s, int image, int row) {
   return static_cast<const uint8_t*>(data) + s.first + static_cast<std::size_t>(image) * s.image +
          static_cast<std::size_t>(row) * s.row;
@@ -155,8 +161,7 @@ std::size_t unpackExtent(PixelFormat f, PixelType t, const UnpackLayout& layout,
 
 std::size_t bitmapExtent(const UnpackLayout& layout, int w, int h) {
   if (w <= 0 || h <= 0) return 0;
-  const std::size_t rowBits = layout.rowLength > 0 ? size(layout.rowLength) : size(w);
-  const std::size_t stride = alignedRowBytes((rowBits + 7) / 8, 1, 1, size(layout.alignment));
+  const std::size_t stride = bitmapStride(layout, w);
   const std::size_t skip = size(layout.skipPixels);
   const std::size_t first = mulAdd(size(layout.skipRows), stride, skip / 8);
   const std::size_t lastRowBytes = (skip % 8 + size(w) + 7) / 8;
@@ -259,8 +264,7 @@ void unpackIndex(PixelType t, const UnpackLayout& layout, int w, int h, const vo
 
 void unpackBitmap(const UnpackLayout& layout, int w, int h, const void* data, uint8_t* out) {
   if (w <= 0 || h <= 0) return;
-  const std::size_t rowBits = layout.rowLength > 0 ? size(layout.rowLength) : size(w);
-  const std::size_t stride = alignedRowBytes((rowBits + 7) / 8, 1, 1, size(layout.alignment));
+  const std::size_t stride = bitmapStride(layout, w);
   const auto* base = static_cast<const uint8_t*>(data) + size(layout.skipRows) * stride;
   for (int row = 0; row < h; ++row) {
     const uint8_t* src = base + static_cast<std::size_t>(row) * stride;
@@ -284,8 +288,7 @@ UnpackRun unpackRun(PixelFormat f, PixelType t, const UnpackLayout& layout, int 
 }
 
 UnpackRun bitmapRun(const UnpackLayout& layout, int w, int row, int64_t first, const void* data) {
-  const std::size_t rowBits = layout.rowLength > 0 ? size(layout.rowLength) : size(w);
-  const std::size_t stride = alignedRowBytes((rowBits + 7) / 8, 1, 1, size(layout.alignment));
+  const std::size_t stride = bitmapStride(layout, w);
   const std::size_t bit =
       size(layout.skipPixels) + static_cast<std::size_t>(std::max<int64_t>(first, 0));
   UnpackRun r;
@@ -295,6 +298,31 @@ UnpackRun bitmapRun(const UnpackLayout& layout, int w, int row, int64_t first, c
   r.data =
       static_cast<const uint8_t*>(data) + (size(layout.skipRows) + size(row)) * stride + bit / 8;
   return r;
+}
+
+void unpackIndexRun(std::optional<PixelType> t, const UnpackLayout& layout, int w, int h, int image,
+                    int row, int64_t first, int count, const void* data, std::vector<uint8_t>& bits,
+                    uint32_t* out) {
+  if (count <= 0) return;
+  const auto n = static_cast<std::size_t>(count);
+  const std::size_t at = static_cast<std::size_t>(std::max<int64_t>(first, 0));
+  if (t) {
+    const Strides s = strides(PixelFormat::Stencil, *t, layout, w, h);
+    UnpackLayout run;
+    run.alignment = layout.alignment;
+    run.swapBytes = layout.swapBytes;
+    unpackIndex(*t, run, count, 1, rowAt(data, s, image, row) + at * s.pixel, out);
+    return;
+  }
+  // Bitmap images lie imageHeight rows apart, as typed ones do (§3.8.1).
+  const std::size_t rows = layout.imageHeight > 0 ? size(layout.imageHeight) : size(h);
+  const std::size_t rowIndex = (size(layout.skipImages) + size(image)) * rows + size(row);
+  const UnpackRun r = bitmapRun(layout, w, 0, first, data);
+  bits.resize(n);
+  unpackBitmap(r.layout, count, 1,
+               static_cast<const uint8_t*>(r.data) + rowIndex * bitmapStride(layout, w),
+               bits.data());
+  std::copy(bits.begin(), bits.end(), out);
 }
 
 }  // namespace softgl::raster

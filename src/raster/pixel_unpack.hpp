@@ -5,6 +5,8 @@
 // maps GL enums onto PixelFormat/PixelType and checks the errors first.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <vector>
 
 #include "raster/pixel_pack.hpp"
 
@@ -64,5 +66,13 @@ struct UnpackRun {
 UnpackRun unpackRun(PixelFormat f, PixelType t, const UnpackLayout& layout, int w, int h, int row,
                     int64_t first, const void* data);
 UnpackRun bitmapRun(const UnpackLayout& layout, int w, int row, int64_t first, const void* data);
+
+// `count` index groups (GL_COLOR_INDEX, GL_STENCIL_INDEX) of row `row` of image
+// `image` of the w x h (x d) rectangle, from group `first`: elements of type t,
+// or, when t is empty, GL_BITMAP bits as the indices 0 and 1 (`bits` is scratch
+// for them). The one index unpack of glDrawPixels and the texture images.
+void unpackIndexRun(std::optional<PixelType> t, const UnpackLayout& layout, int w, int h, int image,
+                    int row, int64_t first, int count, const void* data, std::vector<uint8_t>& bits,
+                    uint32_t* out);
 
 }  // namespace softgl::raster

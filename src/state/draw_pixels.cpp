@@ -54,23 +54,12 @@ class UnpackSource final : public raster::PixelRectSource {
       return;
     }
     index_.resize(n);
-    if (!type_) {  // GL_BITMAP: each bit an index of 0 or 1
-      const raster::UnpackRun r = raster::bitmapRun(img_.layout, w_, row, first, img_.data);
-      bits_.resize(n);
-      raster::unpackBitmap(r.layout, count, 1, r.data, bits_.data());
-      std::copy(bits_.begin(), bits_.end(), index_.begin());
-    } else {
-      const raster::UnpackRun r = raster::unpackRun(PixelFormat::Stencil, *type_, img_.layout, w_,
-                                                    h_, row, first, img_.data);
-      raster::unpackIndex(*type_, r.layout, count, 1, r.data, index_.data());
-    }
-    const bool stencil = groups_ == Groups::Stencil;
-    raster::transferIndex(transfer_, stencil, index_.data(), n);
-    if (stencil) {
-      std::copy(index_.begin(), index_.end(), out.index);
-    } else {
-      raster::indexToRgba(transfer_, index_.data(), n, out.rgba);
-    }
+    raster::unpackIndexRun(type_, img_.layout, w_, h_, 0, row, first, count, img_.data, bits_,
+                           index_.data());
+    if (groups_ == Groups::ColorIndex)
+      return raster::colorIndexToRgba(transfer_, index_.data(), n, out.rgba);
+    raster::transferIndex(transfer_, true, index_.data(), n);
+    std::copy(index_.begin(), index_.end(), out.index);
   }
 
  private:

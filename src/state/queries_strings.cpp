@@ -10,8 +10,7 @@ namespace {
 constexpr const char kVendor[] = "softgl";
 constexpr const char kRenderer[] = "softgl software rasterizer";
 // GL_VERSION says 1.5: every GL 1.2-1.5 feature is implemented (the imaging
-// subset is optional and not offered). Known gap, documented in the README:
-// GL_COLOR_INDEX image data for glTexImage* gives GL_INVALID_ENUM.
+// subset is optional and not offered).
 constexpr const char kVersion[] = "1.5 softgl 0.1.0";
 // Only extensions whose every command and token works on main, in the
 // alphabetical order of their names; add one when its feature lands. The

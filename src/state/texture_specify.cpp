@@ -1,6 +1,7 @@
 // glTexImage1D/2D/3D and glTexSubImage1D/2D/3D (GL 1.5 §3.8.1-3.8.2): checks,
 // allocation, unpack and pixel transfer into the store, mipmap generation.
 #include <algorithm>
+#include <climits>
 #include <cstring>
 #include <new>
 
@@ -21,11 +22,22 @@ TexSource texSource(Context& ctx, GLsizei w, GLsizei h, GLsizei d, GLenum format
   src.data = data;
   src.layout = unpackLayout(ctx.pixelStore.unpack);
   if (!ctx.lists.compiling || data == nullptr || w <= 0 || h <= 0 || d <= 0) return src;
-  const auto f = pixelFormatOf(format);
-  const auto t = pixelTypeOf(type);
-  if (!f || !t) return src;  // the command reports the enum when it runs
   // GL 1.5 §5.4: the client image is read when the command is compiled.
-  const std::size_t n = raster::unpackExtent(*f, *t, src.layout, w, h, d);
+  std::size_t n = 0;
+  if (type == GL_BITMAP) {
+    // The d images of a bitmap lie imageHeight rows apart: one tall bitmap.
+    raster::UnpackLayout l = src.layout;
+    const int64_t rows = l.imageHeight > 0 ? l.imageHeight : h;
+    const auto toInt = [](int64_t v) { return static_cast<int>(std::min<int64_t>(v, INT_MAX)); };
+    l.skipRows = toInt(l.skipRows + l.skipImages * rows);
+    n = raster::bitmapExtent(l, w, toInt((d - 1) * rows + h));
+  } else {
+    // GL_COLOR_INDEX unpacks as one index per group, as GL_STENCIL_INDEX does.
+    const auto f = format == GL_COLOR_INDEX ? raster::PixelFormat::Stencil : pixelFormatOf(format);
+    const auto t = pixelTypeOf(type);
+    if (!f || !t) return src;  // the command reports the enum when it runs
+    n = raster::unpackExtent(*f, *t, src.layout, w, h, d);
+  }
   try {
     auto copy = std::make_shared<std::vector<uint8_t>>(static_cast<const uint8_t*>(data),
                                                        static_cast<const uint8_t*>(data) + n);
@@ -74,16 +86,21 @@ static bool checkImage(Context& ctx, int dims, GLenum target, GLint level, GLint
   return true;
 }
 
-// The format/type checks shared by glTexImage and glTexSubImage.
+// The format/type checks shared by glTexImage and glTexSubImage (§3.8.1 and
+// §3.6.4: GL_BITMAP only with GL_COLOR_INDEX, the packed types only with the
+// formats of their components, GL_STENCIL_INDEX never).
 static bool checkFormatType(Context& ctx, GLenum format, GLenum type, bool depthInternal,
-                            raster::PixelFormat& pf, raster::PixelType& pt) {
-  const auto f = pixelFormatOf(format);
+                            TexPixels& px) {
+  px.colorIndex = format == GL_COLOR_INDEX;
+  const auto f = px.colorIndex ? raster::PixelFormat::Stencil : pixelFormatOf(format);
   const auto t = pixelTypeOf(type);
-  if (!f || !t || *f == raster::PixelFormat::Stencil) {
+  const bool bitmap = type == GL_BITMAP;
+  if (!f || (!t && !(bitmap && px.colorIndex)) ||
+      (!px.colorIndex && *f == raster::PixelFormat::Stencil)) {
     ctx.setError(GL_INVALID_ENUM);
     return false;
   }
-  if (raster::isPackedType(*t) && !packedFormatMatches(*f, *t)) {
+  if (t && raster::isPackedType(*t) && (px.colorIndex || !packedFormatMatches(*f, *t))) {
     ctx.setError(GL_INVALID_OPERATION);
     return false;
   }
@@ -91,12 +108,8 @@ static bool checkFormatType(Context& ctx, GLenum format, GLenum type, bool depth
     ctx.setError(GL_INVALID_OPERATION);
     return false;
   }
-  if (*f == raster::PixelFormat::Depth && raster::isPackedType(*t)) {
-    ctx.setError(GL_INVALID_ENUM);
-    return false;
-  }
-  pf = *f;
-  pt = *t;
+  px.format = *f;
+  px.type = t;
   return true;
 }
 
@@ -110,9 +123,8 @@ void texImage(Context& ctx, int dims, GLenum target, GLint level, GLint internal
   InternalFormat fmt;
   if (!checkImage(ctx, dims, target, level, internalFormat, width, height, depth, border, it, fmt))
     return;
-  raster::PixelFormat pf;
-  raster::PixelType pt;
-  if (!checkFormatType(ctx, format, type, fmt.base == raster::TexBaseFormat::Depth, pf, pt)) return;
+  TexPixels px;
+  if (!checkFormatType(ctx, format, type, fmt.base == raster::TexBaseFormat::Depth, px)) return;
   if (src.outOfMemory) return ctx.setError(GL_OUT_OF_MEMORY);
   TextureObject& obj = imageObject(ctx, it);
   const int maxSize = maxSizeOf(it.target) >> level;
@@ -145,7 +157,7 @@ void texImage(Context& ctx, int dims, GLenum target, GLint level, GLint internal
   next.internalFormat = static_cast<GLenum>(internalFormat);
   if (!allocateTexels(next, fmt)) return ctx.setError(GL_OUT_OF_MEMORY);
   if (src.data != nullptr && width > 0 && height > 0 && depth > 0) {
-    if (!uploadTexels(ctx, next, fmt, 0, 0, 0, width, height, depth, pf, pt, src))
+    if (!uploadTexels(ctx, next, fmt, 0, 0, 0, width, height, depth, px, src))
       return ctx.setError(GL_OUT_OF_MEMORY);
   }
   im = std::move(next);
@@ -167,16 +179,14 @@ void texSubImage(Context& ctx, int dims, GLenum target, GLint level, GLint xoffs
   }
   SubImageDest dest;
   if (!findSubImage(ctx, dims, target, level, dest)) return;
-  raster::PixelFormat pf;
-  raster::PixelType pt;
-  if (!checkFormatType(ctx, format, type, dest.format.base == raster::TexBaseFormat::Depth, pf,
-                       pt) ||
+  TexPixels px;
+  if (!checkFormatType(ctx, format, type, dest.format.base == raster::TexBaseFormat::Depth, px) ||
       !placeSubImage(ctx, dims, xoffset, yoffset, zoffset, width, height, depth, dest))
     return;
   if (src.outOfMemory) return ctx.setError(GL_OUT_OF_MEMORY);
   if (src.data == nullptr || width == 0 || height == 0 || depth == 0) return;
   if (!uploadTexels(ctx, *dest.image, dest.format, dest.x0, dest.y0, dest.z0, width, height, depth,
-                    pf, pt, src))
+                    px, src))
     return ctx.setError(GL_OUT_OF_MEMORY);
   TextureObject& obj = *dest.object;
   if (obj.params.generateMipmap && level == obj.params.baseLevel)

@@ -59,10 +59,38 @@ void storeRow(TexImage& im, const InternalFormat& fmt, int x0, int y, int z, int
   }
 }
 
+namespace {
+
+// Colour indices, a row at a time (the index unpack reads runs of a row).
+bool uploadIndexTexels(Context& ctx, TexImage& im, const InternalFormat& fmt, int x0, int y0,
+                       int z0, int w, int h, int d, const TexPixels& px, const TexSource& src) {
+  std::vector<uint32_t> index;
+  std::vector<uint8_t> bits;
+  std::vector<float> rgba;
+  try {
+    index.resize(static_cast<std::size_t>(w));
+    bits.resize(px.type ? 0 : static_cast<std::size_t>(w));
+    rgba.resize(4 * static_cast<std::size_t>(w));
+  } catch (const std::bad_alloc&) {
+    return false;
+  }
+  for (int k = 0; k < d; ++k)
+    for (int j = 0; j < h; ++j) {
+      raster::unpackIndexRun(px.type, src.layout, w, h, k, j, 0, w, src.data, bits, index.data());
+      raster::colorIndexToRgba(ctx.pixel.transfer, index.data(), index.size(), rgba.data());
+      storeRow(im, fmt, x0, y0 + j, z0 + k, w, rgba.data());
+    }
+  return true;
+}
+
+}  // namespace
+
 bool uploadTexels(Context& ctx, TexImage& im, const InternalFormat& fmt, int x0, int y0, int z0,
-                  int w, int h, int d, raster::PixelFormat pf, raster::PixelType pt,
-                  const TexSource& src) {
+                  int w, int h, int d, const TexPixels& px, const TexSource& src) {
+  if (px.colorIndex) return uploadIndexTexels(ctx, im, fmt, x0, y0, z0, w, h, d, px, src);
   const bool depth = fmt.base == raster::TexBaseFormat::Depth;
+  const raster::PixelFormat pf = px.format;
+  const raster::PixelType pt = *px.type;
   const int band = std::max(1, std::min(h, kBandTexels / std::max(w, 1)));
   std::vector<float> scratch;
   try {

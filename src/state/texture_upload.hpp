@@ -1,6 +1,8 @@
 #pragma once
 // Filling a texture image's store: allocation, client pixels through unpack
 // and pixel transfer, and float rectangles (glCopyTexImage, mipmaps).
+#include <optional>
+
 #include "raster/pixel_pack.hpp"
 #include "state/texture.hpp"
 #include "state/texture_formats.hpp"
@@ -26,14 +28,23 @@ bool findSubImage(Context& ctx, int dims, GLenum target, GLint level, SubImageDe
 bool placeSubImage(Context& ctx, int dims, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei w,
                    GLsizei h, GLsizei d, SubImageDest& dest);
 
+// What a glTexImage*/glTexSubImage* call reads (checked): groups of a colour
+// or depth format, or colour indices (GL_COLOR_INDEX) of `type`, GL_BITMAP bits
+// when the type is empty.
+struct TexPixels {
+  raster::PixelFormat format = raster::PixelFormat::RGBA;
+  std::optional<raster::PixelType> type;
+  bool colorIndex = false;
+};
+
 // Sizes the store for the image (zero-filled); false when out of memory.
 bool allocateTexels(TexImage& im, const InternalFormat& fmt);
 
 // Unpacks w x h x d client pixels into the image at store position (x0, y0, z0)
-// (border included), applying the pixel transfer. False when out of memory.
+// (border included), applying the pixel transfer; colour indices become RGBA
+// as glDrawPixels makes them (§3.8.1). False when out of memory.
 bool uploadTexels(Context& ctx, TexImage& im, const InternalFormat& fmt, int x0, int y0, int z0,
-                  int w, int h, int d, raster::PixelFormat pf, raster::PixelType pt,
-                  const TexSource& src);
+                  int w, int h, int d, const TexPixels& px, const TexSource& src);
 
 // Stores one row of n float RGBA values (or depth values for depth formats)
 // at store position (x0, y, z).

@@ -269,6 +269,30 @@ TEST(RasterPixelUnpack, BitmapsHonourBitOrderSkipsAndAlignment) {
   EXPECT_EQ(o3, (std::vector<uint8_t>{1, 0, 1}));
 }
 
+// Index runs of image 1 of a 3D rectangle: typed elements after the skipped
+// image, and GL_BITMAP rows that lie imageHeight rows apart like typed ones.
+TEST(RasterPixelUnpack, IndexRunsOfLaterImages) {
+  UnpackLayout l;
+  l.alignment = 1;
+  l.imageHeight = 3;
+  l.skipImages = 1;
+  l.skipPixels = 1;
+  std::vector<uint8_t> bytes(4 * 3 * 3);
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<uint8_t>(i);
+  std::vector<uint8_t> bits;
+  std::vector<uint32_t> out(2);
+  // Image 1 after the skipped one is image 2 in memory: row 1 starts at 2 * 12 + 4.
+  unpackIndexRun(T::UByte, l, 4, 2, 1, 1, 1, 2, bytes.data(), bits, out.data());
+  EXPECT_EQ(out, (std::vector<uint32_t>{30, 31}));  // + skip pixel 1 + first 1
+  const std::vector<uint8_t> rows = {0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x5A};
+  // Bitmap rows of 1 byte: image 2 (skip 1 + image 1), row 2 is byte 2 * 3 + 2 = 8.
+  unpackIndexRun(std::nullopt, l, 8, 3, 1, 2, 2, 2, rows.data(), bits, out.data());
+  EXPECT_EQ(out, (std::vector<uint32_t>{1, 1}));  // bits 3 and 4 of 0x5A = 01011010
+  l.lsbFirst = true;
+  unpackIndexRun(std::nullopt, l, 8, 3, 1, 2, 0, 2, rows.data(), bits, out.data());
+  EXPECT_EQ(out, (std::vector<uint32_t>{1, 0}));  // bits 1 and 2 from the low end
+}
+
 }  // namespace
 }  // namespace softgl::raster
 

@@ -34,12 +34,15 @@ InternalFormat depth(uint8_t d) {
 }
 
 // c in [0,1] kept with `bits` bits, back on the 8-bit scale.
+// The products are formed in double: in float, c * 255 can round onto a half
+// level (float(5/6) * 255 = 212.49999 becomes 212.5) and then away from the
+// nearest level.
 uint8_t quantize(float c, int bits) {
-  c = std::clamp(c == c ? c : 0.0f, 0.0f, 1.0f);
-  if (bits >= 8 || bits <= 0) return static_cast<uint8_t>(std::lround(c * 255.0f));
-  const float m = static_cast<float>((1 << bits) - 1);
-  const float q = std::nearbyint(c * m);
-  return static_cast<uint8_t>(std::lround(q * 255.0f / m));
+  const double v = std::clamp(c == c ? double{c} : 0.0, 0.0, 1.0);
+  if (bits >= 8 || bits <= 0) return static_cast<uint8_t>(std::lround(v * 255.0));
+  const double m = static_cast<double>((1 << bits) - 1);
+  const double q = std::nearbyint(v * m);
+  return static_cast<uint8_t>(std::lround(q * 255.0 / m));
 }
 
 }  // namespace

@@ -28,6 +28,15 @@ TEST(TextureStorage, BaseFormatsExpandAsTheSamplerReads) {
   EXPECT_EQ(store(4, c), (std::array<uint8_t, 4>{51, 102, 153, 204}));
 }
 
+TEST(TextureStorage, QuantizesToTheNearestLevel) {
+  // float(5/6) = 0.83333331 is 212.49999 levels: 212, although its float
+  // product with 255 rounds onto 212.5.
+  const float c = 5.0f / 6.0f;
+  EXPECT_EQ(store(GL_RGBA8, {c, c, c, c})[0], 212);
+  // Just above a half level rounds up (184.50001 -> 185).
+  EXPECT_EQ(store(GL_RGBA8, {184.50001f / 255.0f, 0, 0, 0})[0], 185);
+}
+
 TEST(TextureStorage, SizedFormatsKeepTheirBits) {
   // RGBA4: 0.5 -> round(7.5) = 8 of 15 -> 8 * 17 = 136.
   EXPECT_EQ(store(GL_RGBA4, {0.5f, 0.5f, 0.5f, 0.5f})[0], 136);

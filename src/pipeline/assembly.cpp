@@ -15,7 +15,7 @@ void addPolygon(Assembly& out, std::initializer_list<uint32_t> idx, uint32_t pro
 
 }  // namespace
 
-void assemble(Primitive prim, uint32_t n, Assembly& out, bool continuesStrip) {
+void assemble(Primitive prim, uint32_t n, Assembly& out, const BatchContinuation& cont) {
   out.indices.clear();
   out.polygons.clear();
   out.lines.clear();
@@ -28,13 +28,16 @@ void assemble(Primitive prim, uint32_t n, Assembly& out, bool continuesStrip) {
       for (uint32_t i = 0; i + 1 < n; i += 2) out.lines.push_back({i, i + 1, i + 1, true});
       break;
     case Primitive::LineStrip:
-    case Primitive::LineLoop:
+    case Primitive::LineLoop: {
       if (n < 2) break;
-      for (uint32_t i = 0; i + 1 < n; ++i)
-        out.lines.push_back({i, i + 1, i + 1, i == 0 && !continuesStrip});
+      const bool loop = prim == Primitive::LineLoop;
+      const uint32_t start = loop && cont.loopHead ? 1 : 0;
+      for (uint32_t i = start; i + 1 < n; ++i)
+        out.lines.push_back({i, i + 1, i + 1, i == start && !cont.strip});
       // The closing segment's provoking vertex is the first (table 2.9).
-      if (prim == Primitive::LineLoop) out.lines.push_back({n - 1, 0, 0, false});
+      if (loop && !cont.open) out.lines.push_back({n - 1, 0, 0, false});
       break;
+    }
     case Primitive::Triangles:
       for (uint32_t i = 0; i + 2 < n; i += 3) addPolygon(out, {i, i + 1, i + 2}, i + 2, 0, true);
       break;

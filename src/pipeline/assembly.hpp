@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "pipeline/primitive.hpp"
+#include "pipeline/vertex_batch.hpp"
 
 namespace softgl::pipeline {
 
@@ -39,8 +40,11 @@ struct Assembly {
 };
 
 // Fills `out` (cleared first) for `count` vertices of primitive type `prim`.
-// Incomplete primitives are dropped as the specification says.
-// `continuesStrip`: a line strip's first segment does not reset the stipple.
-void assemble(Primitive prim, uint32_t count, Assembly& out, bool continuesStrip = false);
+// Incomplete primitives are dropped as the specification says. `cont` says
+// how the batch continues an earlier one of the same primitive: a line
+// strip's or loop's first segment keeps the stipple, a loop's first vertex
+// (held at index 0) is joined only by the closing segment, and an open loop
+// is not closed yet.
+void assemble(Primitive prim, uint32_t count, Assembly& out, const BatchContinuation& cont = {});
 
 }  // namespace softgl::pipeline

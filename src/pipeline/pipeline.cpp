@@ -108,7 +108,7 @@ void Pipeline::Impl::draw(const VertexPlan& plan, Primitive prim, const VertexBa
                        plan.pointAttenuation || (plan.fog.enabled && !plan.fog.fromCoordinate);
   transformVertices(plan, batch, needEye, sv);
   shade(plan, batch);
-  assemble(prim, uint32_t(n), assembly, batch.continuesStrip);
+  assemble(prim, uint32_t(n), assembly, batch.continuation);
   PrimitiveOutput out(plan, sv, batch.edgeFlag, sink, output);
   for (uint32_t i : assembly.points) out.point(i);
   for (const LineRef& l : assembly.lines) out.line(l);

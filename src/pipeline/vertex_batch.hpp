@@ -21,6 +21,16 @@ struct Material {
   float shininess = 0.0f;
 };
 
+// Vertices per batch before a glBegin/glEnd is drawn in pieces: memory stays
+// bounded however many vertices a program submits.
+constexpr uint32_t kBatchFlushVertices = 4096;
+
+struct BatchContinuation {
+  bool strip = false;     // a line strip's or loop's first segment keeps the stipple counter
+  bool loopHead = false;  // vertex 0 is a line loop's first vertex: it only closes the loop
+  bool open = false;      // more batches follow: a line loop is not closed yet
+};
+
 struct VertexBatch {
   std::vector<glm::vec4> position;        // object coordinates
   std::vector<glm::vec4> color;           // current colour at the vertex
@@ -38,12 +48,19 @@ struct VertexBatch {
   std::vector<uint32_t> materialIndex;
   std::vector<std::array<Material, 2>> materials;
 
-  // A line strip continued from the previous batch (evaluator meshes drawn
-  // in bounded batches): its first segment keeps the stipple counter.
-  bool continuesStrip = false;
+  // How this batch continues a primitive begun in an earlier batch (a long
+  // glBegin/glEnd or an evaluator mesh drawn in bounded batches).
+  BatchContinuation continuation;
+  // A glBegin/glEnd is drawn and restarted every `flushVertices` vertices
+  // (state/vertex_input.cpp); kept by clear(), so that tests can lower it.
+  uint32_t flushVertices = kBatchFlushVertices;
 
   std::size_t size() const { return position.size(); }
   void clear();
+  // Keeps only the vertices idx[0..count) (ascending), moved to the front
+  // with their attributes and materials; the materials no kept vertex uses,
+  // except the one later vertices take, are dropped.
+  void keepOnly(const uint32_t* idx, std::size_t count);
 };
 
 }  // namespace softgl::pipeline

@@ -176,62 +176,26 @@ void evalPoint2(Context& ctx, GLint i, GLint j) {
 
 namespace {
 
-// Vertices per Begin/End batch of a mesh: however large the grid, memory
-// stays bounded. Even, so that quad strips split between pairs.
-constexpr int64_t kMeshBatch = 4096;
-
-// Points first..last of one GL_POINTS or GL_LINE_STRIP sequence, `at(i)`
-// issuing point i. A line strip's next batch starts again at the last point
-// and continues its stipple, so the lines are those of one strip.
+// Points first..last of one Begin/End of `prim`, `at(i)` issuing point i
+// (a pair of them for GL_QUAD_STRIP).
+// However large the grid, memory stays bounded: glBegin/glEnd draws its
+// batch in pieces (state/vertex_input.cpp).
 template <typename At>
-void pointsOrStrip(Context& ctx, GLenum prim, int64_t first, int64_t last, At at) {
+void beginEnd(Context& ctx, GLenum prim, int64_t first, int64_t last, At at) {
   begin(ctx, prim);
-  int64_t inBatch = 0;
-  for (int64_t i = first; i <= last; ++i) {
-    if (inBatch == kMeshBatch) {
-      end(ctx);
-      begin(ctx, prim);
-      inBatch = 0;
-      if (prim == GL_LINE_STRIP) {
-        ctx.batch.continuesStrip = true;
-        at(i - 1);
-        inBatch = 1;
-      }
-    }
-    at(i);
-    ++inBatch;
-  }
-  end(ctx);
-}
-
-// Pairs first..last of one GL_QUAD_STRIP, `pair(i)` issuing pair i; a new
-// batch starts again at the last pair (quads share nothing else).
-template <typename Pair>
-void quadStrip(Context& ctx, int64_t first, int64_t last, Pair pair) {
-  begin(ctx, GL_QUAD_STRIP);
-  int64_t inBatch = 0;
-  for (int64_t i = first; i <= last; ++i) {
-    if (inBatch == kMeshBatch) {
-      end(ctx);
-      begin(ctx, GL_QUAD_STRIP);
-      pair(i - 1);
-      inBatch = 2;
-    }
-    pair(i);
-    inBatch += 2;
-  }
+  for (int64_t i = first; i <= last; ++i) at(i);
   end(ctx);
 }
 
 }  // namespace
 
-// The equivalent Begin/End sequences of GL 1.5 §5.1, in bounded batches.
+// The equivalent Begin/End sequences of GL 1.5 §5.1.
 // Loop counters are 64-bit: a range ending at INT_MAX terminates.
 void evalMesh1(Context& ctx, GLenum mode, GLint i1, GLint i2) {
   if (rejectInsideBeginEnd(ctx)) return;
   if (mode != GL_POINT && mode != GL_LINE) return ctx.setError(GL_INVALID_ENUM);
-  pointsOrStrip(ctx, mode == GL_POINT ? GL_POINTS : GL_LINE_STRIP, i1, i2,
-                [&](int64_t i) { evalPoint1(ctx, GLint(i)); });
+  beginEnd(ctx, mode == GL_POINT ? GL_POINTS : GL_LINE_STRIP, i1, i2,
+           [&](int64_t i) { evalPoint1(ctx, GLint(i)); });
 }
 
 void evalMesh2(Context& ctx, GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) {
@@ -239,24 +203,23 @@ void evalMesh2(Context& ctx, GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2
   switch (mode) {
     case GL_FILL:
       for (int64_t j = j1; j < j2; ++j)
-        quadStrip(ctx, i1, i2, [&](int64_t i) {
+        beginEnd(ctx, GL_QUAD_STRIP, i1, i2, [&](int64_t i) {
           evalPoint2(ctx, GLint(i), GLint(j));
           evalPoint2(ctx, GLint(i), GLint(j + 1));
         });
       break;
     case GL_LINE:
       for (int64_t j = j1; j <= j2; ++j)
-        pointsOrStrip(ctx, GL_LINE_STRIP, i1, i2,
-                      [&](int64_t i) { evalPoint2(ctx, GLint(i), GLint(j)); });
+        beginEnd(ctx, GL_LINE_STRIP, i1, i2,
+                 [&](int64_t i) { evalPoint2(ctx, GLint(i), GLint(j)); });
       for (int64_t i = i1; i <= i2; ++i)
-        pointsOrStrip(ctx, GL_LINE_STRIP, j1, j2,
-                      [&](int64_t j) { evalPoint2(ctx, GLint(i), GLint(j)); });
+        beginEnd(ctx, GL_LINE_STRIP, j1, j2,
+                 [&](int64_t j) { evalPoint2(ctx, GLint(i), GLint(j)); });
       break;
     case GL_POINT:
       // One Begin/End per row: the same points.
       for (int64_t j = j1; j <= j2; ++j)
-        pointsOrStrip(ctx, GL_POINTS, i1, i2,
-                      [&](int64_t i) { evalPoint2(ctx, GLint(i), GLint(j)); });
+        beginEnd(ctx, GL_POINTS, i1, i2, [&](int64_t i) { evalPoint2(ctx, GLint(i), GLint(j)); });
       break;
     default:
       ctx.setError(GL_INVALID_ENUM);

@@ -1,5 +1,6 @@
 #include "state/vertex_input.hpp"
 
+#include <array>
 #include <bit>
 
 #include "state/gl_checks.hpp"
@@ -7,6 +8,75 @@
 #include "state/render_mode.hpp"
 
 namespace softgl::state {
+
+namespace {
+
+using pipeline::Primitive;
+
+// Bounded batches: once a glBegin/glEnd holds flushVertices vertices, the
+// first whole primitives are drawn and the batch restarts with what the
+// next primitives share: nothing for independent points, lines, triangles
+// and quads (flushed at a multiple of their size), the last vertex of a line
+// strip (its stipple continues), the first and the last of a line loop (the
+// first closes it at glEnd) and of a triangle fan, the last two of a
+// triangle or quad strip (flushed after an even count, so a strip's
+// triangles keep their alternating order and the quads their pairs). The
+// pieces make the same primitives in the same order as one batch would,
+// so images, feedback and selection do not change. GL_POLYGON stays whole:
+// it is one polygon, clipped as a whole, one GL_POLYGON_TOKEN in feedback.
+//
+// The vertex count at which `prim` may be flushed is a multiple of this
+// (0: never).
+uint32_t flushStep(Primitive prim) {
+  switch (prim) {
+    case Primitive::Lines:
+    case Primitive::TriangleStrip:
+    case Primitive::QuadStrip:
+      return 2;
+    case Primitive::Triangles:
+      return 3;
+    case Primitive::Quads:
+      return 4;
+    case Primitive::Polygon:
+      return 0;
+    default:  // points, line strips and loops, triangle fans
+      return 1;
+  }
+}
+
+void flushBatch(Context& ctx) {
+  pipeline::VertexBatch& b = ctx.batch;
+  const auto n = static_cast<uint32_t>(b.size());
+  std::array<uint32_t, 2> keep{};
+  std::size_t kept = 0;
+  switch (ctx.primitive) {
+    case Primitive::LineStrip:
+      keep = {n - 1, 0};
+      kept = 1;
+      break;
+    case Primitive::LineLoop:
+    case Primitive::TriangleFan:
+      keep = {0, n - 1};
+      kept = 2;
+      break;
+    case Primitive::TriangleStrip:
+    case Primitive::QuadStrip:
+      keep = {n - 2, n - 1};
+      kept = 2;
+      break;
+    default:
+      break;
+  }
+  b.continuation.open = true;
+  drawBatch(ctx);
+  b.continuation.open = false;
+  b.keepOnly(keep.data(), kept);
+  const bool lines = ctx.primitive == Primitive::LineStrip || ctx.primitive == Primitive::LineLoop;
+  b.continuation.strip = b.continuation.strip || lines;
+  b.continuation.loopHead = ctx.primitive == Primitive::LineLoop;
+}
+
+}  // namespace
 
 void begin(Context& ctx, GLenum mode) {
   if (mode > GL_POLYGON) return ctx.setError(GL_INVALID_ENUM);  // GL_POINTS == 0
@@ -44,6 +114,12 @@ void vertex(Context& ctx, float x, float y, float z, float w) {
   b.edgeFlag.push_back(cur.edgeFlag ? 1 : 0);
   if (!b.materials.empty())
     b.materialIndex.push_back(static_cast<uint32_t>(b.materials.size() - 1));
+  // At least 4 vertices, so that a restarted strip always has a new one.
+  const auto n = static_cast<uint32_t>(b.size());
+  if (n >= b.flushVertices && n >= 4) {
+    const uint32_t step = flushStep(ctx.primitive);
+    if (step != 0 && n % step == 0) flushBatch(ctx);
+  }
 }
 
 void color(Context& ctx, float r, float g, float b, float a) {

@@ -95,5 +95,8 @@ extern "C" GLAPI void GLAPIENTRY glXUseXFont(Font font, int first, int count, in
   unpack = savedUnpack;
   XFreeGC(dpy, gc);
   XFreePixmap(dpy, pixmap);
-  XFreeFontInfo(nullptr, fs, 0);
+  // One structure: its per-character metrics and properties go with it (a
+  // count of 0 frees the structure alone and leaks them). XFreeFont would
+  // also close the program's font.
+  XFreeFontInfo(nullptr, fs, 1);
 }

@@ -11,6 +11,11 @@
 
 namespace softgl::glu {
 
+std::size_t alignRow(std::size_t bytes, GLint alignment) {
+  const auto a = static_cast<std::size_t>(alignment);
+  return bytes % a ? bytes + a - bytes % a : bytes;
+}
+
 namespace {
 
 PixelStoreModes modes(bool pack) {
@@ -40,19 +45,13 @@ uint16_t toUshort(double f) {
 // Bytes per image row with the alignment padding.
 std::size_t rowBytes(const PixelStoreModes& m, GLint w, std::size_t groupBytes) {
   const std::size_t groups = static_cast<std::size_t>(m.rowLength > 0 ? m.rowLength : w);
-  std::size_t row = groups * groupBytes;
-  const auto a = static_cast<std::size_t>(m.alignment);
-  if (row % a) row += a - row % a;
-  return row;
+  return alignRow(groups * groupBytes, m.alignment);
 }
 
 // GL_BITMAP rows: one bit per component, padded to the alignment.
 std::size_t bitmapRowBytes(const PixelStoreModes& m, GLint w, int comps) {
   const std::size_t groups = static_cast<std::size_t>(m.rowLength > 0 ? m.rowLength : w);
-  std::size_t row = (groups * static_cast<std::size_t>(comps) + 7) / 8;
-  const auto a = static_cast<std::size_t>(m.alignment);
-  if (row % a) row += a - row % a;
-  return row;
+  return alignRow((groups * static_cast<std::size_t>(comps) + 7) / 8, m.alignment);
 }
 
 }  // namespace

@@ -16,6 +16,9 @@ struct PixelStoreModes {
   bool swapBytes = false, lsbFirst = false;
 };
 
+// `bytes` rounded up to a multiple of the alignment (a row's padding).
+std::size_t alignRow(std::size_t bytes, GLint alignment);
+
 PixelStoreModes currentUnpackModes();  // glGetIntegerv(GL_UNPACK_*)
 PixelStoreModes currentPackModes();    // glGetIntegerv(GL_PACK_*)
 

@@ -48,9 +48,7 @@ GLint buildFrom16(const MipmapRequest& r, bool oneD, GLint firstLevel, GLint las
   unpackImage(m, r.width, r.height, r.format, r.type, r.data, image.data());
   UnpackModesRestore restore(m);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
-  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
-  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
-  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  resetUnpackLayout(false);
   glPixelStorei(GL_UNPACK_SWAP_BYTES, GL_FALSE);
   GLint w = r.width, h = r.height, nw = r.widthPow, nh = r.heightPow;
   for (GLint level = firstLevel; level <= lastLevel; ++level) {
@@ -94,9 +92,8 @@ UnpackModesRestore::~UnpackModesRestore() {
 RawImage userImage(const MipmapRequest& r, const PixelStoreModes& m, const RawType& t,
                    bool threeD) {
   const GLint groupsPerLine = m.rowLength > 0 ? m.rowLength : r.width;
-  std::size_t rowBytes = std::size_t(groupsPerLine) * std::size_t(t.groupBytes);
-  if (rowBytes % std::size_t(m.alignment))
-    rowBytes += std::size_t(m.alignment) - rowBytes % std::size_t(m.alignment);
+  const std::size_t rowBytes =
+      alignRow(std::size_t(groupsPerLine) * std::size_t(t.groupBytes), m.alignment);
   const GLint rows = threeD && m.imageHeight > 0 ? m.imageHeight : r.height;
   RawImage user;
   user.width = r.width;
@@ -111,6 +108,15 @@ RawImage userImage(const MipmapRequest& r, const PixelStoreModes& m, const RawTy
               tightBytes(t, r.width, 1);
   user.swap = m.swapBytes && t.elementBytes > 1;
   return user;
+}
+
+void resetUnpackLayout(bool images) {
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  if (!images) return;
+  glPixelStorei(GL_UNPACK_SKIP_IMAGES, 0);
+  glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, 0);
 }
 
 GLint checkMipmapArgs(GLenum format, GLenum type) {
@@ -195,9 +201,7 @@ GLint build2DMipmapLevels(const MipmapRequest& r) {
   const RawType t = rawTypeOf(r.format, r.type);
   const RawImage user = userImage(r, m, t, false);
   UnpackModesRestore restore(m);
-  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
-  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
-  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  resetUnpackLayout(false);
 
   std::vector<uint8_t> src, dst;
   GLint nw = r.widthPow, nh = r.heightPow, level = r.userLevel;
@@ -247,12 +251,11 @@ GLint build2DMipmapLevels(const MipmapRequest& r) {
     }
     if (nh > 1) nh /= 2;
     if (!inRange(r, level)) continue;
-    const std::size_t pad = rowsize % std::size_t(m.alignment);
-    if (pad == 0) {
+    const std::size_t padRow = alignRow(rowsize, m.alignment);
+    if (padRow == rowsize) {
       upload(r, false, level, nw, nh, r.type, src.data());
       continue;
     }
-    const std::size_t padRow = rowsize + std::size_t(m.alignment) - pad;
     try {
       padded.assign(padRow * std::size_t(nh), 0);
     } catch (const std::bad_alloc&) {

@@ -21,6 +21,10 @@ class UnpackModesRestore {
   PixelStoreModes m_;
 };
 
+// Zeroes the unpack skips and row length (and, for 3D, the image skip and
+// height) before libGLU's uploads of its own tight images.
+void resetUnpackLayout(bool images);
+
 // libGLU's argument check: 0, GLU_INVALID_ENUM or GLU_INVALID_OPERATION.
 GLint checkMipmapArgs(GLenum format, GLenum type);
 // log2 of a power of two, -1 otherwise.

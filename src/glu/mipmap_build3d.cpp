@@ -37,10 +37,8 @@ std::size_t tightBytes(const RawType& t, Size3 s) {
 
 // What glTexImage3D reads for an unpadded image under `alignment`.
 std::size_t uploadBytes(const RawType& t, Size3 s, GLint alignment) {
-  std::size_t row = std::size_t(s.w) * std::size_t(t.groupBytes);
-  const auto a = std::size_t(alignment);
-  if (row % a) row += a - row % a;
-  return row * std::size_t(s.h) * std::size_t(s.d);
+  return alignRow(std::size_t(s.w) * std::size_t(t.groupBytes), alignment) * std::size_t(s.h) *
+         std::size_t(s.d);
 }
 
 // One of libGLU's working buffers: `size` bytes as it allocates them, then
@@ -121,11 +119,7 @@ GLint build3DMipmapLevels(const MipmapRequest& r) {
   const RawImage user = userImage(r, m, t, true);
 
   UnpackModesRestore restore(m);
-  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
-  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
-  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-  glPixelStorei(GL_UNPACK_SKIP_IMAGES, 0);
-  glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, 0);
+  resetUnpackLayout(true);
   const auto inRange = [&](GLint level) { return r.baseLevel <= level && level <= r.maxLevel; };
   const auto upload = [&](GLint level, Size3 s, const void* data) {
     if (inRange(level))

@@ -66,6 +66,18 @@ uint32_t shovePacked(GLenum type, const PackedLayout& l, const float c[4]) {
   return u;
 }
 
+uint32_t averagePacked(const RawType& t, const PackedLayout& l, const RawImage& in,
+                       const int64_t* offs, int n) {
+  float c[8][4] = {}, avg[4];
+  for (int i = 0; i < n; ++i) extractPacked(l, load(t, in, offs[i]), c[i]);
+  for (int k = 0; k < l.count; ++k) {
+    avg[k] = 0;
+    for (int i = 0; i < n; ++i) avg[k] += c[i][k];
+    avg[k] /= float(n);
+  }
+  return shovePacked(t.type, l, avg);
+}
+
 }  // namespace kernel
 
 namespace {
@@ -142,23 +154,17 @@ uint32_t average2(GLenum type, bool swap, uint32_t a, uint32_t b) {
 void halvePacked(const RawType& t, const RawImage& in, uint8_t* out) {
   const PackedLayout l = packedLayout(t.type);
   const GLint w = in.width, h = in.height;
-  const auto px = std::size_t(t.groupBytes);
+  const auto px = int64_t(t.groupBytes);
   const bool row = h == 1, column = w == 1;
   const GLint nw = column ? 1 : w / 2, nh = row ? 1 : h / 2;
   const int n = row || column ? 2 : 4;
   for (GLint y = 0; y < nh; ++y)
     for (GLint x = 0; x < nw; ++x) {
-      const std::size_t at = std::size_t(row ? 0 : 2 * y) * in.rowBytes + std::size_t(2 * x) * px;
-      const std::size_t step = column ? in.rowBytes : px;
-      const std::size_t offs[4] = {at, at + step, at + in.rowBytes, at + in.rowBytes + px};
-      float c[4][4] = {}, avg[4];
-      for (int i = 0; i < n; ++i) extractPacked(l, load(t, in, offs[i]), c[i]);
-      for (int k = 0; k < l.count; ++k) {
-        avg[k] = 0;
-        for (int i = 0; i < n; ++i) avg[k] += c[i][k];
-        avg[k] /= float(n);
-      }
-      store(t, out, shovePacked(t.type, l, avg));
+      const auto at = int64_t(row ? 0 : 2 * y) * int64_t(in.rowBytes) + int64_t(2 * x) * px;
+      const int64_t step = column ? int64_t(in.rowBytes) : px;
+      const int64_t offs[4] = {at, at + step, at + int64_t(in.rowBytes),
+                               at + int64_t(in.rowBytes) + px};
+      store(t, out, averagePacked(t, l, in, offs, n));
       out += px;
     }
 }

@@ -62,6 +62,10 @@ uint32_t toUint32(double v);
 // extract<type> and shove<type> routines).
 void extractPacked(const PackedLayout& l, uint32_t u, float c[4]);
 uint32_t shovePacked(GLenum type, const PackedLayout& l, const float c[4]);
+// One packed output pixel: the `n` (at most 8) pixels at byte offsets `offs`
+// of `in`, averaged as normalised floats in libGLU's order.
+uint32_t averagePacked(const RawType& t, const PackedLayout& l, const RawImage& in,
+                       const int64_t* offs, int n);
 }  // namespace kernel
 
 }  // namespace softgl::glu

@@ -114,17 +114,12 @@ void halveUnpacked(const RawType& t, const RawImage& in, uint8_t* out) {
   }
 }
 
-// Packed: one output pixel from `n` samples at `offs`, averaged in float.
+// Packed: one output pixel from `n` samples at `offs` from the walk.
 void averagePixel(const RawType& t, const PackedLayout& l, const RawImage& in, Walk& w,
                   const int64_t* offs, int n) {
-  float c[8][4] = {}, avg[4];
-  for (int k = 0; k < n; ++k) extractPacked(l, load(t, in, w.src + offs[k]), c[k]);
-  for (int k = 0; k < l.count; ++k) {
-    avg[k] = 0;
-    for (int i = 0; i < n; ++i) avg[k] += c[i][k];
-    avg[k] /= float(n);
-  }
-  store(t, w.out, shovePacked(t.type, l, avg));
+  int64_t at[8];
+  for (int k = 0; k < n; ++k) at[k] = w.src + offs[k];
+  store(t, w.out, averagePacked(t, l, in, at, n));
   w.out += t.groupBytes;
 }
 

@@ -109,6 +109,26 @@ void drawGear(GLfloat innerRadius, GLfloat outerRadius, GLfloat width, GLint tee
   glEnd();
 }
 
+void enableGearLighting() {
+  static const GLfloat lightPosition[4] = {5.0f, 5.0f, 10.0f, 0.0f};
+  glLightfv(GL_LIGHT0, GL_POSITION, lightPosition);
+  glEnable(GL_CULL_FACE);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_NORMALIZE);
+}
+
+void loadGearView(int width, int height) {
+  const GLdouble aspect = static_cast<GLdouble>(height) / width;
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-1.0, 1.0, -aspect, aspect, 5.0, 60.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glTranslatef(0.0f, 0.0f, -40.0f);
+}
+
 GLuint makeGearList(const GLfloat color[4], GLfloat inner, GLfloat outer, GLfloat width,
                     GLint teeth, GLfloat toothDepth, GLenum boreShadeModel) {
   const GLuint list = glGenLists(1);

@@ -8,6 +8,14 @@
 void drawGear(GLfloat innerRadius, GLfloat outerRadius, GLfloat width, GLint teeth,
               GLfloat toothDepth, GLenum boreShadeModel = GL_SMOOTH);
 
+// The classic gears' state: one directional light at (5, 5, 10), lighting, back faces culled,
+// depth test, normals renormalized.
+void enableGearLighting();
+
+// The classic gears' view: a frustum 2 wide at the near plane (5; far 60), as tall as the
+// window's aspect, and the modelview 40 units back (both matrices loaded, modelview current).
+void loadGearView(int width, int height);
+
 // A display list with the gear in an ambient-and-diffuse colour.
 GLuint makeGearList(const GLfloat color[4], GLfloat inner, GLfloat outer, GLfloat width,
                     GLint teeth, GLfloat toothDepth, GLenum boreShadeModel = GL_SMOOTH);

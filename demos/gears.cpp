@@ -10,31 +10,18 @@ int main(int argc, char** argv) {
   OffscreenTarget target;
   if (!startDemo(argc, argv, "gears.png", &options, &target)) return 1;
 
-  static const GLfloat lightPosition[4] = {5.0f, 5.0f, 10.0f, 0.0f};
   static const GLfloat red[4] = {0.8f, 0.1f, 0.0f, 1.0f};
   static const GLfloat green[4] = {0.0f, 0.8f, 0.2f, 1.0f};
   static const GLfloat blue[4] = {0.2f, 0.2f, 1.0f, 1.0f};
 
-  glLightfv(GL_LIGHT0, GL_POSITION, lightPosition);
-  glEnable(GL_CULL_FACE);
-  glEnable(GL_LIGHTING);
-  glEnable(GL_LIGHT0);
-  glEnable(GL_DEPTH_TEST);
-  glEnable(GL_NORMALIZE);
+  enableGearLighting();
 
   const GLuint gear1 = makeGearList(red, 1.0f, 4.0f, 1.0f, 20, 0.7f);
   const GLuint gear2 = makeGearList(green, 0.5f, 2.0f, 2.0f, 10, 0.7f);
   const GLuint gear3 = makeGearList(blue, 1.3f, 2.0f, 0.5f, 10, 0.7f);
 
-  // A frustum 2 wide at the near plane, as tall as the window's aspect.
-  const GLdouble aspect = static_cast<GLdouble>(options.height) / options.width;
   glViewport(0, 0, options.width, options.height);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glFrustum(-1.0, 1.0, -aspect, aspect, 5.0, 60.0);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glTranslatef(0.0f, 0.0f, -40.0f);
+  loadGearView(options.width, options.height);
 
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

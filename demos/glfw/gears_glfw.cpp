@@ -12,16 +12,10 @@ class Gears : public Scene {
   const char* name() const override { return "softgl-glfw-gears"; }
 
   void init() override {
-    static const GLfloat light[4] = {5.0f, 5.0f, 10.0f, 0.0f};
     static const GLfloat red[4] = {0.8f, 0.1f, 0.0f, 1.0f};
     static const GLfloat green[4] = {0.0f, 0.8f, 0.2f, 1.0f};
     static const GLfloat blue[4] = {0.2f, 0.2f, 1.0f, 1.0f};
-    glLightfv(GL_LIGHT0, GL_POSITION, light);
-    glEnable(GL_CULL_FACE);
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
-    glEnable(GL_DEPTH_TEST);
-    glEnable(GL_NORMALIZE);
+    enableGearLighting();
     gears_[0] = makeGear(red, 1.0f, 4.0f, 1.0f, 20, 0.7f);
     gears_[1] = makeGear(green, 0.5f, 2.0f, 2.0f, 10, 0.7f);
     gears_[2] = makeGear(blue, 1.3f, 2.0f, 0.5f, 10, 0.7f);
@@ -29,14 +23,8 @@ class Gears : public Scene {
 
   void draw(int, double t, int w, int h) override {
     const GLfloat angle = static_cast<GLfloat>(70.0 * t);
-    const GLdouble aspect = static_cast<GLdouble>(h) / w;
     glViewport(0, 0, w, h);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glFrustum(-1.0, 1.0, -aspect, aspect, 5.0, 60.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glTranslatef(0.0f, 0.0f, -40.0f);
+    loadGearView(w, h);
     glHint(GL_PERSPECTIVE_CORRECTION_HINT, knobs_.nicest ? GL_NICEST : GL_FASTEST);
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

@@ -21,17 +21,38 @@ RectI clearRect(const Framebuffer& fb, const ClearRequest& req) {
   return {x0, y0, std::max(x1 - x0, 0), std::max(y1 - y0, 0)};
 }
 
+// One value of Unit bytes repeated: built once into a block of whole values, then stored a
+// block at a time. A copy of a fixed size becomes wide vector stores, so a row costs a few
+// instructions per block instead of a loop per pixel.
+template <std::size_t Unit>
+class RepeatedValue {
+ public:
+  explicit RepeatedValue(const void* value) {
+    for (std::size_t k = 0; k < kUnits; ++k) std::memcpy(block_ + k * Unit, value, Unit);
+  }
+  void fill(void* dst, std::size_t count) const {
+    auto* p = static_cast<uint8_t*>(dst);
+    for (; count >= kUnits; count -= kUnits, p += sizeof block_) std::memcpy(p, block_, sizeof block_);
+    std::memcpy(p, block_, count * Unit);
+  }
+
+ private:
+  // 64 bytes where the value divides it (1, 2, 4, 8, 16 bytes), else 16 values.
+  static constexpr std::size_t kUnits = 64 % Unit == 0 ? 64 / Unit : 16;
+  uint8_t block_[kUnits * Unit];
+};
+
 template <ColorFormat F, unsigned Mask, bool Clamp>
 void clearColorRows(ColorBuffer& cb, const RectI& r, const std::array<float, 4>& c) {
   constexpr int bpp = bytesPerPixel(F);
   if constexpr (Mask == 15u) {
-    // One pixel built once, then copied: the row fill is a memcpy loop.
+    // Every channel written: the pixel is built once and repeated.
     uint8_t px[bpp] = {};
     storePixel<F, Mask, Clamp>(px, c[0], c[1], c[2], c[3]);
-    for (int y = r.y; y < r.y + r.h; ++y) {
-      uint8_t* p = pixelRow(cb, y) + static_cast<std::ptrdiff_t>(r.x) * bpp;
-      for (int x = 0; x < r.w; ++x, p += bpp) std::memcpy(p, px, bpp);
-    }
+    const RepeatedValue<bpp> value(px);
+    for (int y = r.y; y < r.y + r.h; ++y)
+      value.fill(pixelRow(cb, y) + static_cast<std::ptrdiff_t>(r.x) * bpp,
+                 static_cast<std::size_t>(r.w));
   } else {
     for (int y = r.y; y < r.y + r.h; ++y) {
       uint8_t* p = pixelRow(cb, y) + static_cast<std::ptrdiff_t>(r.x) * bpp;
@@ -58,13 +79,18 @@ void clearColor(ColorBuffer& cb, const RectI& r, const ClearRequest& req) {
   });
 }
 
-template <class T>
-void fillRect(std::vector<T>& buf, int width, int comps, const RectI& r, const T* value) {
-  for (int y = r.y; y < r.y + r.h; ++y) {
-    T* p = buf.data() + (static_cast<std::ptrdiff_t>(y) * width + r.x) * comps;
-    for (int x = 0; x < r.w; ++x)
-      for (int k = 0; k < comps; ++k) *p++ = value[k];
+// Sets the rectangle of a buffer of Comps values of T a pixel (rows of `width` pixels, bottom
+// row first); a rectangle of whole rows is one run.
+template <int Comps, class T>
+void fillRect(std::vector<T>& buf, int width, const RectI& r, const T* value) {
+  const RepeatedValue<Comps * sizeof(T)> repeated(value);
+  const auto rowValues = static_cast<std::ptrdiff_t>(width) * Comps;
+  T* first = buf.data() + static_cast<std::ptrdiff_t>(r.y) * rowValues + std::ptrdiff_t{r.x} * Comps;
+  if (r.x == 0 && r.w == width) {
+    repeated.fill(first, static_cast<std::size_t>(r.w) * static_cast<std::size_t>(r.h));
+    return;
   }
+  for (int y = 0; y < r.h; ++y) repeated.fill(first + y * rowValues, static_cast<std::size_t>(r.w));
 }
 
 bool sized(std::size_t have, const Framebuffer& fb, int comps) {
@@ -81,14 +107,14 @@ void clear(Framebuffer& fb, const ClearRequest& req) {
   if (req.color && (req.drawBuffers & kDrawBack)) clearColor(fb.back, r, req);
   if (req.depth && req.depthWrite && fb.depth.bits > 0 && sized(fb.depth.values.size(), fb, 1)) {
     const uint32_t z = quantizeDepth(req.depthValue, fb.depth.maxValue());
-    fillRect(fb.depth.values, fb.width(), 1, r, &z);
+    fillRect<1>(fb.depth.values, fb.width(), r, &z);
   }
   if (req.stencil && fb.stencil.bits > 0 && sized(fb.stencil.values.size(), fb, 1)) {
     const uint32_t bitsMask = fb.stencil.bits >= 8 ? 0xFFu : ((1u << fb.stencil.bits) - 1u);
     const auto mask = static_cast<uint8_t>(req.stencilWriteMask & bitsMask);
     const auto value = static_cast<uint8_t>(req.stencilValue & mask);
     if (mask == bitsMask) {
-      fillRect(fb.stencil.values, fb.width(), 1, r, &value);
+      fillRect<1>(fb.stencil.values, fb.width(), r, &value);
     } else if (mask != 0) {
       for (int y = r.y; y < r.y + r.h; ++y) {
         uint8_t* p = fb.stencil.values.data() + static_cast<std::ptrdiff_t>(y) * fb.width() + r.x;
@@ -97,7 +123,7 @@ void clear(Framebuffer& fb, const ClearRequest& req) {
     }
   }
   if (req.accum && fb.accum.bits > 0 && sized(fb.accum.values.size(), fb, 4))
-    fillRect(fb.accum.values, fb.width(), 4, r, req.accumValue.data());
+    fillRect<4>(fb.accum.values, fb.width(), r, req.accumValue.data());
 }
 
 }  // namespace softgl::raster

@@ -2,6 +2,7 @@
 // read-back; clear with scissor and masks; ancillary buffer allocation.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstring>
 #include <vector>
 
@@ -131,6 +132,39 @@ TEST(RasterClear, ScissorAndMasks) {
     }
   part.scissor = {-5, -5, 2, 2};  // empty after clipping
   clear(t.fb, part);
+}
+
+// The clear stores whole blocks of pixels: every format, rows that are not a whole number of
+// blocks, a scissor box that starts and ends inside a block, rows stored top-down and padded.
+TEST(RasterClear, BlockStoresMatchPixelStores) {
+  const ColorFormat formats[] = {ColorFormat::RGBA8,  ColorFormat::BGRA8, ColorFormat::ARGB8,
+                                 ColorFormat::RGB8,   ColorFormat::BGR8,  ColorFormat::RGB565,
+                                 ColorFormat::RGBA32F};
+  const std::array<float, 4> first{0.2f, 0.4f, 0.6f, 0.8f}, second{0.9f, 0.1f, 0.3f, 0.5f};
+  for (const ColorFormat f : formats)
+    for (const bool yUp : {true, false}) {
+      constexpr int w = 37, h = 5;
+      TestFramebuffer t(w, h, f, 24, yUp, 3, 0xEE);
+      TestFramebuffer ref(w, h, f, 24, yUp, 3, 0xEE);
+      ClearRequest all;
+      all.color = all.depth = true;
+      all.colorValue = first;
+      all.depthValue = 0.25;
+      clear(t.fb, all);
+      ClearRequest part = all;
+      part.colorValue = second;
+      part.depthValue = 0.5;
+      part.scissorTest = true;
+      part.scissor = {3, 1, 29, 3};
+      clear(t.fb, part);
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          const bool in = x >= 3 && x < 32 && y >= 1 && y < 4;
+          writeColor(ref.fb, x, y, in ? second : first);
+          EXPECT_NEAR(readDepth(t.fb, x, y), in ? 0.5f : 0.25f, 1e-6) << x << "," << y;
+        }
+      EXPECT_EQ(t.memory, ref.memory) << "format " << static_cast<int>(f) << " yUp " << yUp;
+    }
 }
 
 TEST(RasterFramebuffer, ResizeAncillaryBounds) {

@@ -12,7 +12,8 @@ endif()
 find_library(SOFTGL_MESA_OSMESA NAMES libOSMesa.so.8 OSMesa
              PATHS /usr/lib/x86_64-linux-gnu NO_DEFAULT_PATH)
 if(SOFTGL_MESA_OSMESA AND EXISTS /usr/include/GL/osmesa.h)
-  add_executable(softgl-bench-scenes scenes.cpp ${CMAKE_SOURCE_DIR}/demos/gear_geometry.cpp)
+  add_executable(softgl-bench-scenes bench_scenes.cpp scenes.cpp
+                                     ${CMAKE_SOURCE_DIR}/demos/gear_geometry.cpp)
   target_compile_options(softgl-bench-scenes PRIVATE ${SOFTGL_WARNINGS})
   target_link_libraries(softgl-bench-scenes PRIVATE ${SOFTGL_MESA_OSMESA})
 else()

@@ -8,8 +8,8 @@
 #   fill:   Ir(fill100 with 6 layers) - Ir(2 layers), per pixel per layer (640x480)
 #   gears:  Ir(gears_lists, 5 frames) - Ir(1 frame), per frame (640x480); the same in
 #           immediate mode
-#   tri:    Ir(tris100k with 20,000 triangles) - Ir(10,000), per small lit triangle (its three
-#           vertices included)
+#   tri:    Ir(tris100k with 20,000 triangles) - Ir(10,000), per small lit triangle (about 9
+#           pixels; its three vertices included); the same for tris1m's (about 1 pixel)
 #   vertex: the same triangles all culled (GL_FRONT_AND_BACK), per vertex: transform, lighting,
 #           assembly and culling, no rasterization
 #   trilinear: Ir(trilinear with 3 quads) - Ir(1 quad), per fragment (each quad covers the
@@ -57,6 +57,10 @@ per "gears_immediate" "$a" "$b" 4 "per frame"
 a=$(ir t20 --frames 1 --count 20000 tris100k)
 b=$(ir t10 --frames 1 --count 10000 tris100k)
 per "tris100k" "$a" "$b" 10000 "per triangle"
+
+a=$(ir s20 --frames 1 --count 20000 tris1m)
+b=$(ir s10 --frames 1 --count 10000 tris1m)
+per "tris1m (about 1 pixel)" "$a" "$b" 10000 "per triangle"
 
 a=$(ir c20 --frames 1 --count 20000 --cull tris100k)
 b=$(ir c10 --frames 1 --count 10000 --cull tris100k)

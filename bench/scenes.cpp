@@ -1,93 +1,16 @@
-// The benchmark scenes, as an ordinary OSMesa program built against Mesa's headers and
-// libOSMesa.so.8, so that one binary runs on Mesa (GALLIUM_DRIVER=llvmpipe, LP_NUM_THREADS)
-// and on softgl (LD_LIBRARY_PATH=<build>/lib). Not a test: bench/run_scenes.py compares the
-// renderers, bench/callgrind_costs.sh counts instructions.
-//
-//   softgl-bench-scenes [options] SCENE...      (SCENE: a name below, or "all")
-//     --size WxH        framebuffer size (640x480)
-//     --count N         layers, quads or triangles (the scene's default when 0)
-//     --frames N        at least N timed frames (3)
-//     --min-time S      and go on until S seconds of wall time have passed (1)
-//     --max-frames N    but never more than N frames (1000)
-//     --warmup N        untimed frames first (1)
-//     --cull            triangle scenes: cull every triangle (glCullFace(GL_FRONT_AND_BACK))
-//
-// Every scene is static: each frame draws the same image, so the checksum (FNV-1a over the
-// RGBA bytes after the last frame) does not depend on the number of frames. Per scene one line:
-//   scene=NAME size=WxH count=N frames=F wall_ms=MEDIAN cpu_ms=MEDIAN checksum=HEX covered=P
-//   renderer="..."
-// covered counts the pixels that differ from the clear colour.
-// wall_ms and cpu_ms are medians per frame (glFinish included) of wall-clock time and of the
-// process's CPU time (all threads, so a renderer's workers count).
-//
-// Under callgrind with --instr-atstart=no only the timed frames are counted (the warm-up
-// frames and the set-up, such as generating the triangles, are not).
-#include <GL/gl.h>
-#include <GL/osmesa.h>
+// The benchmark scenes; see scenes.hpp.
+#include "scenes.hpp"
 
-#include <algorithm>
+#include <GL/gl.h>
+
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <ctime>
-#include <string>
 #include <vector>
-
-#if __has_include(<valgrind/callgrind.h>)
-#include <valgrind/callgrind.h>
-#define SOFTGL_BENCH_HAVE_CALLGRIND 1
-#endif
 
 #include "../demos/gear_geometry.hpp"
 
+namespace bench {
 namespace {
-
-// Callgrind's client requests; no-ops when not running under callgrind.
-void startCounting() {
-#ifdef SOFTGL_BENCH_HAVE_CALLGRIND
-  CALLGRIND_START_INSTRUMENTATION;
-#endif
-}
-void stopCounting() {
-#ifdef SOFTGL_BENCH_HAVE_CALLGRIND
-  CALLGRIND_STOP_INSTRUMENTATION;
-#endif
-}
-
-struct Options {
-  int width = 640;
-  int height = 480;
-  int count = 0;
-  int frames = 3;
-  double minTime = 1.0;
-  int maxFrames = 1000;
-  int warmup = 1;
-  bool cull = false;  // triangles: cull all of them (what the vertices cost without raster)
-};
-
-// A scene: set-up once (state, lists, textures, data), then frames that each draw the same
-// image from scratch (clear included).
-struct Scene {
-  virtual ~Scene() = default;
-  virtual void setup(const Options& options) = 0;
-  virtual void frame() = 0;
-  virtual void teardown() {}
-  virtual int count() const { return 0; }  // layers, quads or triangles drawn a frame
-};
-
-double seconds(clockid_t clock) {
-  timespec ts;
-  clock_gettime(clock, &ts);
-  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 // A deterministic generator (the same triangles on every renderer and every run).
 struct Lcg {
@@ -119,7 +42,7 @@ const GearParams kGears[3] = {
 class Gears : public Scene {
  public:
   explicit Gears(bool lists) : lists_(lists) {}
-  void setup(const Options& options) override {
+  void setup(const SceneOptions& options) override {
     enableGearLighting();
     if (lists_)
       for (int i = 0; i < 3; ++i)
@@ -166,7 +89,7 @@ class Gears : public Scene {
 class Triangles : public Scene {
  public:
   Triangles(int defaultCount, float halfExtent) : defaultCount_(defaultCount), half_(halfExtent) {}
-  void setup(const Options& options) override {
+  void setup(const SceneOptions& options) override {
     count_ = options.count > 0 ? options.count : defaultCount_;
     Lcg rng{12345u};
     data_.resize(static_cast<size_t>(count_) * 18);
@@ -252,7 +175,7 @@ void loadMipmappedTexture(GLenum minFilter) {
 // translucent colour, blended SRC_ALPHA / ONE_MINUS_SRC_ALPHA.
 class Fill : public Scene {
  public:
-  void setup(const Options& options) override {
+  void setup(const SceneOptions& options) override {
     layers_ = options.count > 0 ? options.count : 100;
     loadMipmappedTexture(GL_LINEAR);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
@@ -292,7 +215,7 @@ class Fill : public Scene {
 // blending (the scene of bench/textured_quads.c, fewer quads).
 class Trilinear : public Scene {
  public:
-  void setup(const Options& options) override {
+  void setup(const SceneOptions& options) override {
     quads_ = options.count > 0 ? options.count : 10;
     loadMipmappedTexture(GL_LINEAR_MIPMAP_LINEAR);
     const GLdouble aspect = static_cast<GLdouble>(options.height) / options.width;
@@ -328,127 +251,24 @@ class Trilinear : public Scene {
   int quads_ = 10;
 };
 
-struct SceneEntry {
-  const char* name;
-  Scene* (*make)();
-};
-
-const SceneEntry kScenes[] = {
-    {"gears_lists", [] { return static_cast<Scene*>(new Gears(true)); }},
-    {"gears_immediate", [] { return static_cast<Scene*>(new Gears(false)); }},
-    // About 9 pixels a triangle at 640x480 (3 screens of fill).
-    {"tris100k", [] { return static_cast<Scene*>(new Triangles(100000, 0.02f)); }},
-    // Ten times as many, each a tenth of the area (the same fill).
-    {"tris1m", [] { return static_cast<Scene*>(new Triangles(1000000, 0.0063246f)); }},
-    {"fill100", [] { return static_cast<Scene*>(new Fill); }},
-    {"trilinear", [] { return static_cast<Scene*>(new Trilinear); }},
-};
-
-uint64_t checksum(const std::vector<unsigned char>& bytes) {
-  uint64_t h = 14695981039346656037ull;
-  for (unsigned char b : bytes) {
-    h ^= b;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
-bool runScene(const SceneEntry& entry, const Options& options) {
-  std::vector<unsigned char> buffer(static_cast<size_t>(options.width) * options.height * 4);
-  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
-  if (!ctx || !OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, options.width,
-                                 options.height)) {
-    std::fprintf(stderr, "%s: no OSMesa context\n", entry.name);
-    return false;
-  }
-  glViewport(0, 0, options.width, options.height);
-  Scene* scene = entry.make();
-  scene->setup(options);
-  for (int f = 0; f < options.warmup; ++f) scene->frame();
-  glFinish();
-
-  std::vector<double> wall, cpu;
-  const double start = seconds(CLOCK_MONOTONIC);
-  startCounting();
-  while (static_cast<int>(wall.size()) < options.maxFrames &&
-         (static_cast<int>(wall.size()) < options.frames ||
-          seconds(CLOCK_MONOTONIC) - start < options.minTime)) {
-    const double w0 = seconds(CLOCK_MONOTONIC);
-    const double c0 = seconds(CLOCK_PROCESS_CPUTIME_ID);
-    scene->frame();
-    glFinish();
-    cpu.push_back(seconds(CLOCK_PROCESS_CPUTIME_ID) - c0);
-    wall.push_back(seconds(CLOCK_MONOTONIC) - w0);
-  }
-  stopCounting();
-
-  const GLenum error = glGetError();
-  GLfloat clear[4];
-  glGetFloatv(GL_COLOR_CLEAR_VALUE, clear);
-  unsigned char background[4];
-  for (int c = 0; c < 4; ++c)
-    background[c] = static_cast<unsigned char>(std::lround(clear[c] * 255.0f));
-  size_t covered = 0;
-  for (size_t p = 0; p < buffer.size(); p += 4)
-    covered += std::memcmp(&buffer[p], background, 4) != 0;
-  const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  std::printf("scene=%s size=%dx%d count=%d frames=%zu wall_ms=%.4f cpu_ms=%.4f "
-              "checksum=%016llx covered=%zu renderer=\"%s\"%s\n",
-              entry.name, options.width, options.height, scene->count(), wall.size(),
-              median(wall) * 1e3, median(cpu) * 1e3,
-              static_cast<unsigned long long>(checksum(buffer)), covered, renderer ? renderer : "?",
-              error != GL_NO_ERROR ? " gl_error=1" : "");
-  std::fflush(stdout);
-  scene->teardown();
-  delete scene;
-  OSMesaDestroyContext(ctx);
-  return error == GL_NO_ERROR;
-}
-
-int usage() {
-  std::fprintf(stderr,
-               "usage: softgl-bench-scenes [--size WxH] [--count N] [--frames N] [--min-time S]\n"
-               "       [--max-frames N] [--warmup N] SCENE... (or all)\nscenes:");
-  for (const SceneEntry& e : kScenes) std::fprintf(stderr, " %s", e.name);
-  std::fprintf(stderr, "\n");
-  return 2;
-}
-
 }  // namespace
 
-int main(int argc, char** argv) {
-  Options options;
-  std::vector<const SceneEntry*> chosen;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const bool hasValue = i + 1 < argc;
-    if (arg == "--size" && hasValue) {
-      if (std::sscanf(argv[++i], "%dx%d", &options.width, &options.height) != 2) return usage();
-    } else if (arg == "--count" && hasValue) {
-      options.count = std::atoi(argv[++i]);
-    } else if (arg == "--frames" && hasValue) {
-      options.frames = std::max(1, std::atoi(argv[++i]));
-    } else if (arg == "--min-time" && hasValue) {
-      options.minTime = std::atof(argv[++i]);
-    } else if (arg == "--max-frames" && hasValue) {
-      options.maxFrames = std::max(1, std::atoi(argv[++i]));
-    } else if (arg == "--warmup" && hasValue) {
-      options.warmup = std::max(0, std::atoi(argv[++i]));
-    } else if (arg == "--cull") {
-      options.cull = true;
-    } else if (arg == "all") {
-      for (const SceneEntry& e : kScenes) chosen.push_back(&e);
-    } else {
-      const SceneEntry* found = nullptr;
-      for (const SceneEntry& e : kScenes)
-        if (arg == e.name) found = &e;
-      if (!found) return usage();
-      chosen.push_back(found);
-    }
-  }
-  if (chosen.empty() || options.width <= 0 || options.height <= 0) return usage();
-  options.maxFrames = std::max(options.maxFrames, options.frames);
-  bool ok = true;
-  for (const SceneEntry* e : chosen) ok = runScene(*e, options) && ok;
-  return ok ? 0 : 1;
+std::span<const char* const> sceneNames() {
+  // About 9 pixels a tris100k triangle at 640x480 (3 screens of fill); tris1m has ten times
+  // as many, each a tenth of the area (the same fill).
+  static const char* const kNames[] = {"gears_lists", "gears_immediate", "tris100k",
+                                       "tris1m",      "fill100",         "trilinear"};
+  return kNames;
 }
+
+std::unique_ptr<Scene> makeScene(std::string_view name) {
+  if (name == "gears_lists") return std::make_unique<Gears>(true);
+  if (name == "gears_immediate") return std::make_unique<Gears>(false);
+  if (name == "tris100k") return std::make_unique<Triangles>(100000, 0.02f);
+  if (name == "tris1m") return std::make_unique<Triangles>(1000000, 0.0063246f);
+  if (name == "fill100") return std::make_unique<Fill>();
+  if (name == "trilinear") return std::make_unique<Trilinear>();
+  return nullptr;
+}
+
+}  // namespace bench

@@ -19,3 +19,12 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dropin/CMakeLists.txt)
   add_subdirectory(dropin)
 endif()
 include(${CMAKE_CURRENT_SOURCE_DIR}/glx.cmake OPTIONAL)
+
+# A steady frame of each benchmark scene allocates nothing (its own executable: it interposes
+# the allocator).
+add_executable(softgl_alloc_tests alloc/steady_frames.cpp ${CMAKE_SOURCE_DIR}/bench/scenes.cpp
+                                  ${CMAKE_SOURCE_DIR}/demos/gear_geometry.cpp)
+target_compile_options(softgl_alloc_tests PRIVATE ${SOFTGL_WARNINGS})
+target_link_libraries(softgl_alloc_tests PRIVATE softgl_impl GTest::gtest GTest::gtest_main)
+set_target_properties(softgl_alloc_tests PROPERTIES ENABLE_EXPORTS ON)
+gtest_discover_tests(softgl_alloc_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -34,16 +34,13 @@ struct LineFragment {
 }  // namespace
 
 void Rasterizer::line(const Vertex& a, const Vertex& b, float depthOffset) {
-  if (fb_ == nullptr || clip_.w <= 0 || clip_.h <= 0) return;
-  for (const Vertex* p : {&a, &b})
-    if (!std::isfinite(p->x) || !std::isfinite(p->y) || !std::isfinite(p->z) ||
-        !std::isfinite(p->invW))
-      return;
-  if (!std::isfinite(depthOffset)) return;
+  if (st_.fb == nullptr || st_.clip.w <= 0 || st_.clip.h <= 0) return;
+  if (!finiteVertex(a) || !finiteVertex(b) || !std::isfinite(depthOffset)) return;
+  flushIfBinned();
   const double dx = double{b.x} - double{a.x}, dy = double{b.y} - double{a.y};
   if (dx == 0 && dy == 0) return;
-  if (prim_.lineSmooth) return smoothLine(a, b, depthOffset);
-  const float wf = std::isfinite(prim_.lineWidth) ? prim_.lineWidth : 1.0f;
+  if (st_.prim.lineSmooth) return smoothLine(a, b, depthOffset);
+  const float wf = std::isfinite(st_.prim.lineWidth) ? st_.prim.lineWidth : 1.0f;
   const int width = std::clamp(static_cast<int>(std::nearbyint(wf)), 1, 4096);
   const bool xMajor = std::fabs(dx) >= std::fabs(dy);
   const double shift = (width - 1) * 0.5;
@@ -53,24 +50,24 @@ void Rasterizer::line(const Vertex& a, const Vertex& b, float depthOffset) {
   const double slope = dv / du;
   const int dir = du > 0 ? 1 : -1;
   // Clip rectangle in major (m) and minor (n) pixel indices, inclusive.
-  const int m0 = xMajor ? clip_.x : clip_.y, m1 = m0 + (xMajor ? clip_.w : clip_.h) - 1;
-  const int n0 = xMajor ? clip_.y : clip_.x, n1 = n0 + (xMajor ? clip_.h : clip_.w) - 1;
+  const int m0 = xMajor ? st_.clip.x : st_.clip.y, m1 = m0 + (xMajor ? st_.clip.w : st_.clip.h) - 1;
+  const int n0 = xMajor ? st_.clip.y : st_.clip.x, n1 = n0 + (xMajor ? st_.clip.h : st_.clip.w) - 1;
 
-  const SegmentInterpolator interp{&a,         &b, varyings_, prim_.flatShade, prim_.perspective,
-                                   depthOffset};
-  if (texLive_) {
+  const SegmentInterpolator interp{
+      &a, &b, st_.varyings, st_.prim.flatShade, st_.prim.perspective, depthOffset};
+  if (st_.texLive) {
     // GL 1.5 §3.8.8 for lines: rho = |(du, dv, dw)| / l along the segment.
     TexDerivatives& d = span_.texDeriv;
     d = TexDerivatives{};
     const double len = std::sqrt(dx * dx + dy * dy);
-    for (int k = kTexCoord0; k < varyings_; ++k)
+    for (int k = kTexCoord0; k < st_.varyings; ++k)
       d.dx[static_cast<std::size_t>(k - kTexCoord0)] =
           static_cast<float>((double{b.v[k]} - double{a.v[k]}) / len);
   }
-  const int period = 16 * std::clamp(prim_.lineStippleFactor, 1, 256);
-  const bool stipple = prim_.lineStipple;
+  const int period = 16 * std::clamp(st_.prim.lineStippleFactor, 1, 256);
+  const bool stipple = st_.prim.lineStipple;
   const int factor = period / 16;
-  const unsigned pattern = prim_.lineStipplePattern;
+  const unsigned pattern = st_.prim.lineStipplePattern;
 
   LineFragment buf[Span::kMax];
   int count = 0;
@@ -96,8 +93,8 @@ void Rasterizer::line(const Vertex& a, const Vertex& b, float depthOffset) {
           s.count = cr - cl + 1;
           for (int i = i0; i <= i1; ++i)
             if (buf[i].c >= cl && buf[i].c <= cr)
-              putFragment(s, buf[i].c - cl, buf[i].f, varyings_, needZ_, depthMax_);
-          runSpan(lineChain_);
+              putFragment(s, buf[i].c - cl, buf[i].f, st_.varyings, st_.needZ, st_.depthMax);
+          runSpan(st_.lineChain);
         }
         i0 = i1 + 1;
       }
@@ -108,8 +105,9 @@ void Rasterizer::line(const Vertex& a, const Vertex& b, float depthOffset) {
         s.x = xl;
         s.y = buf[i].c;
         s.count = xr - xl + 1;
-        for (int j = 0; j < s.count; ++j) putFragment(s, j, buf[i].f, varyings_, needZ_, depthMax_);
-        runSpan(lineChain_);
+        for (int j = 0; j < s.count; ++j)
+          putFragment(s, j, buf[i].f, st_.varyings, st_.needZ, st_.depthMax);
+        runSpan(st_.lineChain);
       }
     }
     count = 0;
@@ -184,20 +182,20 @@ void Rasterizer::smoothLine(const Vertex& a, const Vertex& b, float depthOffset)
   const double len = std::sqrt(dx * dx + dy * dy);
   if (!(len > 0) || !std::isfinite(len)) return;
   const double ux = dx / len, uy = dy / len;
-  const double wf = std::isfinite(prim_.lineWidth) ? prim_.lineWidth : 1.0f;
+  const double wf = std::isfinite(st_.prim.lineWidth) ? st_.prim.lineWidth : 1.0f;
   const double hw = std::clamp(wf, 0.0, 4096.0) * 0.5;
   const double reach = hw + 1.0;
-  const double cx0 = clip_.x, cy0 = clip_.y;
+  const double cx0 = st_.clip.x, cy0 = st_.clip.y;
   const double xl = std::max(std::floor(std::min(ax, double{b.x}) - reach), cx0);
-  const double xr = std::min(std::ceil(std::max(ax, double{b.x}) + reach), cx0 + clip_.w - 1);
+  const double xr = std::min(std::ceil(std::max(ax, double{b.x}) + reach), cx0 + st_.clip.w - 1);
   const double yl = std::max(std::floor(std::min(ay, double{b.y}) - reach), cy0);
-  const double yr = std::min(std::ceil(std::max(ay, double{b.y}) + reach), cy0 + clip_.h - 1);
-  const SegmentInterpolator interp{&a,         &b, varyings_, prim_.flatShade, prim_.perspective,
-                                   depthOffset};
-  const int factor = std::clamp(prim_.lineStippleFactor, 1, 256);
-  const unsigned pattern = prim_.lineStipplePattern;
+  const double yr = std::min(std::ceil(std::max(ay, double{b.y}) + reach), cy0 + st_.clip.h - 1);
+  const SegmentInterpolator interp{
+      &a, &b, st_.varyings, st_.prim.flatShade, st_.prim.perspective, depthOffset};
+  const int factor = std::clamp(st_.prim.lineStippleFactor, 1, 256);
+  const unsigned pattern = st_.prim.lineStipplePattern;
   const int start = stippleCounter_;
-  if (prim_.lineStipple)
+  if (st_.prim.lineStipple)
     stippleCounter_ = static_cast<int>(std::fmod(start + std::ceil(len), 16.0 * factor));
   if (xl > xr || yl > yr) return;
   FragmentValues f;
@@ -212,17 +210,17 @@ void Rasterizer::smoothLine(const Vertex& a, const Vertex& b, float depthOffset)
         const double along = px * ux + py * uy, across = std::fabs(px * uy - py * ux);
         double c = std::clamp(hw + 0.5 - across, 0.0, 1.0) * std::clamp(along + 0.5, 0.0, 1.0) *
                    std::clamp(len - along + 0.5, 0.0, 1.0);
-        if (prim_.lineStipple && c > 0) {
+        if (st_.prim.lineStipple && c > 0) {
           const double n = std::floor(std::clamp(along, 0.0, len)) + start;
           const auto bit = static_cast<int>(std::fmod(n / factor, 16.0));
           if (!((pattern >> bit) & 1u)) c = 0;
         }
         interp.at(std::clamp(along / len, 0.0, 1.0), f);
-        putFragment(s, i, f, varyings_, needZ_, depthMax_);
+        putFragment(s, i, f, st_.varyings, st_.needZ, st_.depthMax);
         s.live[i] = c > 0.0 ? 1 : 0;
         s.coverage[i] = static_cast<float>(c);
       }
-      runSpan(lineChain_);
+      runSpan(st_.lineChain);
     }
   }
 }

@@ -116,17 +116,18 @@ int fetchedGroups(const Scratch& s) {
 }  // namespace
 
 void Rasterizer::pixelRect(const PixelRectDraw& d, PixelRectSource& src) {
-  if (fb_ == nullptr || d.width <= 0 || d.height <= 0) return;
+  if (st_.fb == nullptr || d.width <= 0 || d.height <= 0) return;
+  flushIfBinned();
   const bool stencil = d.kind == PixelRectKind::Stencil;
   // Stencil writes pass the pixel ownership and scissor tests only.
-  if (stencil && (fb_->stencil.bits == 0 ||
-                  fb_->stencil.values.size() < static_cast<std::size_t>(fb_->width()) *
-                                                   static_cast<std::size_t>(fb_->height())))
+  if (stencil && (st_.fb->stencil.bits == 0 ||
+                  st_.fb->stencil.values.size() < static_cast<std::size_t>(st_.fb->width()) *
+                                                      static_cast<std::size_t>(st_.fb->height())))
     return;
-  RectI clip = clip_;
-  if (stencil && !fb_->color.base) {  // clip_ is empty without a colour buffer
-    clip.w = frag_.scissorTest ? clip.w : fb_->width();
-    clip.h = frag_.scissorTest ? clip.h : fb_->height();
+  RectI clip = st_.clip;
+  if (stencil && !st_.fb->color.base) {  // the clip rectangle is empty without a colour buffer
+    clip.w = st_.frag.scissorTest ? clip.w : st_.fb->width();
+    clip.h = st_.frag.scissorTest ? clip.h : st_.fb->height();
   }
   const ZoomAxis ax{d.x, d.zoomX, d.width}, ay{d.y, d.zoomY, d.height};
   int x0 = 0, x1 = 0, y0 = 0, y1 = 0;
@@ -168,12 +169,13 @@ void Rasterizer::pixelRect(const PixelRectDraw& d, PixelRectSource& src) {
       haveRow = row;
     }
     if (stencil) {
-      const std::size_t base = static_cast<std::size_t>(y) * static_cast<std::size_t>(fb_->width());
+      const std::size_t base =
+          static_cast<std::size_t>(y) * static_cast<std::size_t>(st_.fb->width());
       const auto mask = static_cast<uint8_t>(d.stencilWriteMask);
       for (int x = x0; x < x1; ++x) {
         const int slot = s.slot[static_cast<std::size_t>(x - x0)];
         if (slot < 0 || !s.keep[static_cast<std::size_t>(slot)]) continue;
-        uint8_t& v = fb_->stencil.values[base + static_cast<std::size_t>(x)];
+        uint8_t& v = st_.fb->stencil.values[base + static_cast<std::size_t>(x)];
         v = static_cast<uint8_t>(
             (v & ~mask) | (static_cast<uint8_t>(s.index[static_cast<std::size_t>(slot)]) & mask));
       }
@@ -189,14 +191,14 @@ void Rasterizer::pixelRect(const PixelRectDraw& d, PixelRectSource& src) {
         const auto at = static_cast<std::size_t>(slot < 0 ? 0 : slot);
         sp.live[i] = slot >= 0 && s.keep[at];
         const double z = depth ? s.depth[at] : fragZ;
-        if (needZ_) sp.z[i] = quantizeDepth(z, depthMax_);
+        if (st_.needZ) sp.z[i] = quantizeDepth(z, st_.depthMax);
         for (int v = 0; v < kVaryingCount; ++v)
           sp.var[v][i] = d.fragment.v[static_cast<std::size_t>(v)];
         if (color)
           for (int c = 0; c < 4; ++c)
             sp.var[kColorR + c][i] = s.rgba[4 * at + static_cast<std::size_t>(c)];
       }
-      runSpan(otherChain_);
+      runSpan(st_.otherChain);
     }
   }
 }

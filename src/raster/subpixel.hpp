@@ -10,10 +10,20 @@ namespace softgl::raster {
 
 constexpr int kSubpixelBits = 8;
 constexpr int kSubpixelOne = 1 << kSubpixelBits;
+constexpr int kSubpixelHalf = kSubpixelOne / 2;  // a pixel centre's offset
+
+// The nearest integer to v, ties to even: nearbyint in the default rounding
+// mode. Below 2^51, adding 1.5 * 2^52 leaves no fraction bits, so the
+// addition itself rounds, inline (nearbyint is a library call).
+inline double roundToIntegral(double v) {
+  constexpr double kShift = 6755399441055744.0;
+  if (std::fabs(v) < 2251799813685248.0) return (v + kShift) - kShift;
+  return std::nearbyint(v);
+}
 
 // A window coordinate on the subpixel grid, in pixels.
 inline double snapToSubpixel(float v) {
-  return std::nearbyint(static_cast<double>(v) * kSubpixelOne) / kSubpixelOne;
+  return roundToIntegral(static_cast<double>(v) * kSubpixelOne) / kSubpixelOne;
 }
 
 }  // namespace softgl::raster

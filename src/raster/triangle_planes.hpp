@@ -29,7 +29,10 @@ void setupTrianglePlanes(const Vertex& v0, const Vertex& v1, const Vertex& v2,
 // z and varyings of fragments (xs .. xs + s.count - 1, y) at their pixel
 // centres. `clampQ`: centres may lie outside the triangle (smooth polygons),
 // where the 1/w plane could reach zero; it is held inside the vertices' range.
+// `first`: the span is the part from index `first` of a span that starts at
+// xs - first, and its values are those that span would get (tiles cut spans;
+// a fragment's values must not depend on where).
 void fillTriangleSpan(const TrianglePlanes& p, Span& s, bool needZ, uint32_t depthMax,
-                      double depthOffset, bool clampQ);
+                      double depthOffset, bool clampQ, int first = 0);
 
 }  // namespace softgl::raster

@@ -11,6 +11,7 @@
 
 #include "raster/polygon_coverage.hpp"
 #include "raster/triangle_planes.hpp"
+#include "raster/triangle_raster.hpp"
 #include "raster/triangle_setup.hpp"
 
 namespace softgl::raster {
@@ -23,17 +24,18 @@ void Rasterizer::smoothTriangle(const Vertex& a, const Vertex& b, const Vertex& 
   TriangleSquareCoverage cov;
   if (!cov.setup(x, y)) return;
   TrianglePlanes p;
-  setupTrianglePlanes(a, b, c, x, y, a, varyings_, prim_.flatShade, prim_.perspective, p);
-  if (texLive_) setTriangleDerivatives(p.v.data(), p.q, p.perspective, p.varyings);
+  setupTrianglePlanes(a, b, c, x, y, a, st_.varyings, st_.prim.flatShade, st_.prim.perspective, p);
+  if (st_.texLive) setTriangleDerivatives(p, span_);
 
-  const bool exact = prim_.polygonSmoothExact;
-  const int y0 = std::max(cov.yMin, clip_.y), y1 = std::min(cov.yMax, clip_.y + clip_.h - 1);
+  const bool exact = st_.prim.polygonSmoothExact;
+  const int y0 = std::max(cov.yMin, st_.clip.y),
+            y1 = std::min(cov.yMax, st_.clip.y + st_.clip.h - 1);
   Span& s = span_;
   for (int row = y0; row <= y1; ++row) {
     int xl = 0, xr = 0;
     if (!cov.rowRange(row, xl, xr)) continue;
-    xl = std::max(xl, clip_.x);
-    xr = std::min(xr, clip_.x + clip_.w - 1);
+    xl = std::max(xl, st_.clip.x);
+    xr = std::min(xr, st_.clip.x + st_.clip.w - 1);
     for (int xs = xl; xs <= xr; xs += Span::kMax) {
       s.x = xs;
       s.y = row;
@@ -46,8 +48,8 @@ void Rasterizer::smoothTriangle(const Vertex& a, const Vertex& b, const Vertex& 
         any = any || f > 0.0;
       }
       if (!any) continue;
-      fillTriangleSpan(p, s, needZ_, depthMax_, double{depthOffset}, true);
-      runSpan(polygonChain_);
+      fillTriangleSpan(p, s, st_.needZ, st_.depthMax, double{depthOffset}, true);
+      runSpan(st_.polygonChain);
     }
   }
 }

@@ -3,6 +3,7 @@
 // that the fragment stages read. Produced by the pipeline after clipping,
 // perspective division and the viewport transform.
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 namespace softgl::raster {
@@ -30,5 +31,12 @@ struct Vertex {
   float pointSize = 1;
   std::array<float, kVaryingCount> v{};
 };
+
+// Window position and depth finite, and 1/w too where the primitive
+// interpolates with it (not points): anything else is not rasterized.
+inline bool finiteVertex(const Vertex& v, bool withInvW = true) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) &&
+         (!withInvW || std::isfinite(v.invW));
+}
 
 }  // namespace softgl::raster

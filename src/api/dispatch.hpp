@@ -16,14 +16,20 @@
 
 namespace softgl::api {
 
+// Appends the command to the list being compiled; true when it also runs
+// (GL_COMPILE_AND_EXECUTE). Out of line, so that the immediate path of every
+// entry point (glVertex, glNormal, ...) stays a test and a tail call.
+template <auto F, typename... Args>
+[[gnu::noinline, gnu::cold]] bool compileCommand(state::Context& ctx, Args... args) {
+  ctx.lists.pending.commands.emplace_back([=](state::Context& c) { F(c, args...); });
+  return ctx.lists.compileMode == GL_COMPILE_AND_EXECUTE;
+}
+
 template <auto F, typename... Args>
 inline void listed(Args... args) {
   state::Context* ctx = state::currentContext();
   if (!ctx) return;
-  if (ctx->lists.compiling) {
-    ctx->lists.pending.commands.emplace_back([=](state::Context& c) { F(c, args...); });
-    if (ctx->lists.compileMode != GL_COMPILE_AND_EXECUTE) return;
-  }
+  if (ctx->lists.compiling && !compileCommand<F>(*ctx, args...)) return;
   F(*ctx, args...);
 }
 

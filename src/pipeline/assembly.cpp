@@ -13,6 +13,13 @@ void addPolygon(Assembly& out, std::initializer_list<uint32_t> idx, uint32_t pro
   out.polygons.push_back({first, uint32_t(idx.size()), provoking, pivot, edgeFlags});
 }
 
+// Independent triangles and quads and GL_POLYGON take the vertices in order:
+// their index list is the identity.
+void identityIndices(Assembly& out, uint32_t n) {
+  out.indices.resize(n);
+  for (uint32_t i = 0; i < n; ++i) out.indices[i] = i;
+}
+
 }  // namespace
 
 void assemble(Primitive prim, uint32_t n, Assembly& out, const BatchContinuation& cont) {
@@ -39,7 +46,8 @@ void assemble(Primitive prim, uint32_t n, Assembly& out, const BatchContinuation
       break;
     }
     case Primitive::Triangles:
-      for (uint32_t i = 0; i + 2 < n; i += 3) addPolygon(out, {i, i + 1, i + 2}, i + 2, 0, true);
+      identityIndices(out, n);
+      for (uint32_t i = 0; i + 2 < n; i += 3) out.polygons.push_back({i, 3, i + 2, 0, true});
       break;
     case Primitive::TriangleStrip:
       // Odd triangles swap their first two vertices so all share one winding.
@@ -54,8 +62,8 @@ void assemble(Primitive prim, uint32_t n, Assembly& out, const BatchContinuation
       for (uint32_t i = 1; i + 1 < n; ++i) addPolygon(out, {0, i, i + 1}, i + 1, 0, false);
       break;
     case Primitive::Quads:
-      for (uint32_t i = 0; i + 3 < n; i += 4)
-        addPolygon(out, {i, i + 1, i + 2, i + 3}, i + 3, 1, true);
+      identityIndices(out, n);
+      for (uint32_t i = 0; i + 3 < n; i += 4) out.polygons.push_back({i, 4, i + 3, 1, true});
       break;
     case Primitive::QuadStrip:
       for (uint32_t i = 0; i + 3 < n; i += 2)
@@ -63,11 +71,8 @@ void assemble(Primitive prim, uint32_t n, Assembly& out, const BatchContinuation
       break;
     case Primitive::Polygon:
       if (n < 3) break;
-      {
-        const auto first = uint32_t(out.indices.size());
-        for (uint32_t i = 0; i < n; ++i) out.indices.push_back(i);
-        out.polygons.push_back({first, n, 0, 0, true});
-      }
+      identityIndices(out, n);
+      out.polygons.push_back({0, n, 0, 0, true});
       break;
   }
 }

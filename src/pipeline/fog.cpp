@@ -22,7 +22,7 @@ float fogFactor(const FogPlan& plan, float c) {
 }
 
 void setFog(const FogPlan& plan, const VertexBatch& batch, ShadedVertices& sv) {
-  const std::size_t n = sv.win.size();
+  const std::size_t n = sv.count;
   if (!plan.enabled) {
     for (std::size_t i = 0; i < n; ++i) sv.win[i].v[raster::kFog] = 0.0f;
     return;

@@ -1,20 +1,70 @@
 #include "pipeline/lighting.hpp"
 
+#include <array>
 #include <cmath>
+#include <cstddef>
+#include <utility>
+
+#include "pipeline/lanes.hpp"
+
+// Lanes of four doubles pass by value between the internal functions below
+// (see lanes.hpp).
+#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace softgl::pipeline {
 
 namespace {
 
-bool finite3(const glm::vec3& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+template <class T>
+using Vec3 = glm::vec<3, T, glm::defaultp>;
+
+// Three components of four vertices.
+template <class T>
+struct Lanes3 {
+  V4<T> x, y, z;
+};
+
+template <class T>
+Lanes3<T> splat3(const Vec3<T>& v) {
+  return {splat4(v.x), splat4(v.y), splat4(v.z)};
+}
+
+template <class T>
+Lanes3<T> load3(const SoaArrays<T, 3>& a, std::size_t i) {
+  return {load4(a[0] + i), load4(a[1] + i), load4(a[2] + i)};
+}
+
+template <class T>
+void store3(SoaArrays<T, 3>& a, std::size_t i, const Lanes3<T>& v) {
+  store4(a[0] + i, v.x);
+  store4(a[1] + i, v.y);
+  store4(a[2] + i, v.z);
+}
+
+// Sums grouped as glm::dot groups them.
+template <class T>
+V4<T> dot3(const Lanes3<T>& a, const Lanes3<T>& b) {
+  return (a.x * b.x + a.y * b.y) + a.z * b.z;
 }
 
 // Unit vector, or 0 for a zero-length or non-finite input.
-glm::vec3 safeNormalize(const glm::vec3& v) {
-  const float len = glm::length(v);
-  if (!(len > 0.0f) || !std::isfinite(len)) return glm::vec3(0.0f);
+template <class T>
+Vec3<T> safeNormalize(const Vec3<T>& v) {
+  const T len = glm::length(v);
+  if (!(len > T(0)) || !std::isfinite(len)) return Vec3<T>(T(0));
   return v / len;
+}
+
+template <class T>
+Lanes3<T> safeNormalize(const Lanes3<T>& v) {
+  const V4<T> len = sqrt4(dot3(v, v));
+  const auto ok = (len > T(0)) & (len - len == T(0));
+  return {ok ? v.x / len : V4<T>{}, ok ? v.y / len : V4<T>{}, ok ? v.z / len : V4<T>{}};
+}
+
+template <class T>
+void padLanes(T* a, std::size_t n, T value) {
+  for (std::size_t i = n; i < roundUpLanes(n); ++i) a[i] = value;
 }
 
 bool colorMaterialApplies(const VertexPlan& plan, int face) {
@@ -34,195 +84,351 @@ const Material& vertexMaterial(const VertexPlan& plan, const VertexBatch& batch,
   return plan.material[std::size_t(face)];
 }
 
+template <class T>
+void setRgba(SoaArrays<T, 4>& a, std::size_t i, const glm::vec4& c) {
+  for (int k = 0; k < 4; ++k) a[k][i] = T(c[k]);
+}
+
 // Per-vertex materials: glMaterial inside Begin/End and glColorMaterial.
-void fillMaterials(const VertexPlan& plan, const VertexBatch& batch, int face, LightingScratch& s) {
+template <class T>
+void fillMaterials(const VertexPlan& plan, const VertexBatch& batch, int face,
+                   LightingArrays<T>& s) {
   const std::size_t n = batch.size();
-  s.ambient.resize(n);
-  s.diffuse.resize(n);
-  s.specular.resize(n);
-  s.emission.resize(n);
-  s.shininess.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Material& m = vertexMaterial(plan, batch, i, face);
-    s.ambient[i] = m.ambient;
-    s.diffuse[i] = m.diffuse;
-    s.specular[i] = m.specular;
-    s.emission[i] = m.emission;
-    s.shininess[i] = m.shininess;
+  for (auto* a : {&s.ambient, &s.diffuse, &s.specular, &s.emission}) a->ensure(n);
+  s.shininess.ensure(n);
+  for (std::size_t i = 0; i < roundUpLanes(n); ++i) {
+    const Material& m = i < n ? vertexMaterial(plan, batch, i, face) : plan.material[0];
+    setRgba(s.ambient, i, m.ambient);
+    setRgba(s.diffuse, i, m.diffuse);
+    setRgba(s.specular, i, m.specular);
+    setRgba(s.emission, i, m.emission);
+    s.shininess[i] = T(m.shininess);
   }
   if (!colorMaterialApplies(plan, face) || batch.color.size() != n) return;
   for (std::size_t i = 0; i < n; ++i) {
     const glm::vec4 c = batch.color[i];
     switch (plan.colorMaterialMode) {
       case ColorMaterialMode::Ambient:
-        s.ambient[i] = c;
+        setRgba(s.ambient, i, c);
         break;
       case ColorMaterialMode::Diffuse:
-        s.diffuse[i] = c;
+        setRgba(s.diffuse, i, c);
         break;
       case ColorMaterialMode::Specular:
-        s.specular[i] = c;
+        setRgba(s.specular, i, c);
         break;
       case ColorMaterialMode::Emission:
-        s.emission[i] = c;
+        setRgba(s.emission, i, c);
         break;
       case ColorMaterialMode::AmbientAndDiffuse:
-        s.ambient[i] = s.diffuse[i] = c;
+        setRgba(s.ambient, i, c);
+        setRgba(s.diffuse, i, c);
         break;
     }
   }
 }
 
-// Light-dependent values that are the same for every vertex.
+// Light-dependent values that are the same for every vertex of the batch,
+// with the products of the light's colours and the face's own material.
+template <class T>
 struct LightSetup {
   bool local, spot;
-  glm::vec3 position;   // local light: P/w
-  glm::vec3 direction;  // infinite light: unit vector towards the light
-  glm::vec3 spotDir;    // unit spot direction
-  float spotExponent, spotCos;
-  float k0, k1, k2;
+  Vec3<T> position;   // local light: P/w
+  Vec3<T> direction;  // infinite light: unit vector towards the light
+  Vec3<T> spotDir;    // unit spot direction
+  Vec3<T> halfInf;    // infinite light and viewer: the half vector
+  T spotExponent, spotCos;
+  T k0, k1, k2;
+  Vec3<T> la, ld, ls;                  // light colours
+  Vec3<T> ambProd, difProd, specProd;  // times the face's material
+  T shininess;                         // the face's material
 };
 
-LightSetup setupLight(const LightPlan& l) {
-  LightSetup s{};
+template <class T>
+LightSetup<T> setupLight(const LightPlan& l, const Material& mat) {
+  LightSetup<T> s{};
   s.local = l.positionEye.w != 0.0f;
+  const Vec3<T> p(glm::vec3(l.positionEye));
   if (s.local)
-    s.position = glm::vec3(l.positionEye) / l.positionEye.w;
+    s.position = p / T(l.positionEye.w);
   else
-    s.direction = safeNormalize(glm::vec3(l.positionEye));
+    s.direction = safeNormalize(p);
+  s.halfInf = safeNormalize(s.direction + Vec3<T>(0, 0, 1));
   s.spot = l.spotCutoffDeg != 180.0f;
-  s.spotDir = safeNormalize(l.spotDirectionEye);
-  s.spotExponent = l.spotExponent;
-  s.spotCos = l.spotCosCutoff;
-  s.k0 = l.constantAttenuation;
-  s.k1 = l.linearAttenuation;
-  s.k2 = l.quadraticAttenuation;
+  s.spotDir = safeNormalize(Vec3<T>(l.spotDirectionEye));
+  s.spotExponent = T(l.spotExponent);
+  s.spotCos = T(l.spotCosCutoff);
+  s.k0 = T(l.constantAttenuation);
+  s.k1 = T(l.linearAttenuation);
+  s.k2 = T(l.quadraticAttenuation);
+  s.la = Vec3<T>(glm::vec3(l.ambient));
+  s.ld = Vec3<T>(glm::vec3(l.diffuse));
+  s.ls = Vec3<T>(glm::vec3(l.specular));
+  s.ambProd = Vec3<T>(glm::vec3(mat.ambient)) * s.la;
+  s.difProd = Vec3<T>(glm::vec3(mat.diffuse)) * s.ld;
+  s.specProd = Vec3<T>(glm::vec3(mat.specular)) * s.ls;
+  s.shininess = T(mat.shininess);
   return s;
 }
 
-// Accumulates one light's ambient + diffuse (accum) and specular (spec) terms
-// for one face. kUniform: one material for the whole batch (products with
-// the light colours precomputed); else per-vertex materials from scratch.
-template <bool kUniform>
-void accumulateLight(const VertexPlan& plan, const LightPlan& light, const Material& mat,
-                     float normalSign, std::size_t n, LightingScratch& s) {
-  const LightSetup ls = setupLight(light);
-  const glm::vec3 la(light.ambient), ld(light.diffuse), lsp(light.specular);
-  const glm::vec3 ambProd = glm::vec3(mat.ambient) * la;
-  const glm::vec3 difProd = glm::vec3(mat.diffuse) * ld;
-  const glm::vec3 specProd = glm::vec3(mat.specular) * lsp;
-  const glm::vec3 viewInf(0.0f, 0.0f, 1.0f);
-  // Infinite light and infinite viewer: the half vector is the same everywhere.
-  const bool constantHalf = !ls.local && !plan.localViewer;
-  const glm::vec3 halfInf = safeNormalize(ls.direction + viewInf);
-  for (std::size_t i = 0; i < n; ++i) {
-    const glm::vec3 nrm = normalSign * s.normal[i];
-    glm::vec3 vp;  // unit vector from the vertex to the light
-    float att = 1.0f;
-    if (ls.local) {
-      const glm::vec3 d = ls.position - s.eyePos[i];
-      const float dist = glm::length(d);
-      vp = dist > 0.0f ? d / dist : glm::vec3(0.0f);
-      att = 1.0f / (ls.k0 + dist * (ls.k1 + dist * ls.k2));
+// The kernel's compile-time choices.
+enum LightBits : unsigned {
+  kLocalBit = 1,          // local light (distance, attenuation)
+  kSpotBit = 2,           // spot cone
+  kLocalViewerBit = 4,    // GL_LIGHT_MODEL_LOCAL_VIEWER
+  kUniformBit = 8,        // one material for the batch (products precomputed)
+  kSpecularZeroBit = 16,  // uniform material and light with a zero specular product
+};
+
+// Accumulates one light's ambient + diffuse (accum) and specular (spec)
+// terms for one face. With a zero specular product (infinite light: the
+// attenuation is finite) the specular term only matters where the power can
+// overflow, N.H > 1 for a normal longer than 1, whose 0 * inf gives NaN.
+template <class T, unsigned kBits>
+void accumulateLight(const LightSetup<T>& light, T normalSign, std::size_t n,
+                     LightingArrays<T>& s) {
+  const LightSetup<T> L = light;  // a local copy: the stores below cannot alias it
+  constexpr bool kLocal = kBits & kLocalBit, kSpot = kBits & kSpotBit;
+  constexpr bool kLocalViewer = kBits & kLocalViewerBit, kUniform = kBits & kUniformBit;
+  constexpr bool kSpecularZero = kBits & kSpecularZeroBit;
+  using V = V4<T>;
+  for (std::size_t i = 0; i < n; i += kLanes) {
+    Lanes3<T> nrm = load3(s.normal, i);
+    nrm = {normalSign * nrm.x, normalSign * nrm.y, normalSign * nrm.z};
+    Lanes3<T> vp;  // unit vector from the vertex to the light
+    V att = splat4(T(1));
+    if constexpr (kLocal) {
+      const Lanes3<T> e = load3(s.eyePos, i);
+      const Lanes3<T> d{L.position.x - e.x, L.position.y - e.y, L.position.z - e.z};
+      const V dist = sqrt4(dot3(d, d));
+      const auto away = dist > T(0);
+      vp = {away ? d.x / dist : V{}, away ? d.y / dist : V{}, away ? d.z / dist : V{}};
+      att = T(1) / (L.k0 + dist * (L.k1 + dist * L.k2));
     } else {
-      vp = ls.direction;
+      vp = splat3(L.direction);
     }
-    if (ls.spot) {
-      const float sd = -glm::dot(vp, ls.spotDir);
-      att *= sd >= ls.spotCos ? std::pow(sd > 0.0f ? sd : 0.0f, ls.spotExponent) : 0.0f;
+    if constexpr (kSpot) {
+      const V sd = -dot3(vp, splat3(L.spotDir));
+      const auto inside = sd >= L.spotCos;
+      V f{};
+      for (std::size_t k = 0; k < kLanes; ++k)
+        if (inside[k]) f[k] = std::pow(sd[k] > T(0) ? sd[k] : T(0), L.spotExponent);
+      att *= f;
     }
-    const glm::vec3 amb = kUniform ? ambProd : glm::vec3(s.ambient[i]) * la;
-    glm::vec3 term = amb;
-    const float nDotL = glm::dot(nrm, vp);
-    if (nDotL > 0.0f) {
-      term += nDotL * (kUniform ? difProd : glm::vec3(s.diffuse[i]) * ld);
-      glm::vec3 h = halfInf;
-      if (!constantHalf)
-        h = safeNormalize(vp + (plan.localViewer ? safeNormalize(-s.eyePos[i]) : viewInf));
-      const float nDotH = glm::dot(nrm, h);
-      if (nDotH > 0.0f) {
-        const float shin = kUniform ? mat.shininess : s.shininess[i];
-        s.spec[i] +=
-            (att * std::pow(nDotH, shin)) * (kUniform ? specProd : glm::vec3(s.specular[i]) * lsp);
+    Lanes3<T> term;
+    Lanes3<T> dif;
+    if constexpr (kUniform) {
+      term = splat3(L.ambProd);
+      dif = splat3(L.difProd);
+    } else {
+      term = {load4(s.ambient[0] + i) * L.la.x, load4(s.ambient[1] + i) * L.la.y,
+              load4(s.ambient[2] + i) * L.la.z};
+      dif = {load4(s.diffuse[0] + i) * L.ld.x, load4(s.diffuse[1] + i) * L.ld.y,
+             load4(s.diffuse[2] + i) * L.ld.z};
+    }
+    const V nDotL = dot3(nrm, vp);
+    const auto lit = nDotL > T(0);
+    term = {lit ? term.x + nDotL * dif.x : term.x, lit ? term.y + nDotL * dif.y : term.y,
+            lit ? term.z + nDotL * dif.z : term.z};
+    Lanes3<T> h;
+    if constexpr (kLocal || kLocalViewer) {
+      const Lanes3<T> view = kLocalViewer ? load3(s.toViewer, i) : splat3(Vec3<T>(0, 0, 1));
+      h = safeNormalize(Lanes3<T>{vp.x + view.x, vp.y + view.y, vp.z + view.z});
+    } else {
+      h = splat3(L.halfInf);
+    }
+    const V nDotH = dot3(nrm, h);
+    auto specular = lit & (nDotH > T(0));
+    if constexpr (kSpecularZero) specular &= nDotH > T(1);
+    if (anyLane(specular)) {
+      V f{};
+      for (std::size_t k = 0; k < kLanes; ++k)
+        if (specular[k])
+          f[k] = att[k] * std::pow(nDotH[k], kUniform ? L.shininess : s.shininess[i + k]);
+      for (int c = 0; c < 3; ++c) {
+        const V product = kUniform ? splat4(L.specProd[c]) : load4(s.specular[c] + i) * L.ls[c];
+        const V sp = load4(s.spec[c] + i);
+        store4(s.spec[c] + i, specular ? sp + f * product : sp);
       }
     }
-    s.accum[i] += att * term;
+    Lanes3<T> acc = load3(s.accum, i);
+    acc = {acc.x + att * term.x, acc.y + att * term.y, acc.z + att * term.z};
+    store3(s.accum, i, acc);
   }
 }
 
-template <bool kUniform>
-void lightFace(const VertexPlan& plan, const Material& mat, int face, std::size_t n,
-               LightingScratch& s, LitColors& out) {
-  const glm::vec3 sceneAmbient(plan.lightModelAmbient);
-  s.accum.resize(n);
-  s.spec.assign(n, glm::vec3(0.0f));
-  for (std::size_t i = 0; i < n; ++i) {
-    const glm::vec4 e = kUniform ? mat.emission : s.emission[i];
-    const glm::vec4 a = kUniform ? mat.ambient : s.ambient[i];
-    s.accum[i] = glm::vec3(e) + glm::vec3(a) * sceneAmbient;
-  }
-  const float sign = face == 0 ? 1.0f : -1.0f;
-  for (int l = 0; l < plan.numLights; ++l)
-    accumulateLight<kUniform>(plan, plan.lights[std::size_t(l)], mat, sign, n, s);
+template <class T>
+using LightKernel = void (*)(const LightSetup<T>&, T, std::size_t, LightingArrays<T>&);
 
-  auto& color = out.color[face];
-  auto& secondary = out.secondary[face];
-  color.resize(n);
-  secondary.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    glm::vec3 c = s.accum[i];
-    glm::vec3 sec(0.0f);
-    if (plan.separateSpecular)
-      sec = s.spec[i];
-    else
-      c += s.spec[i];
-    const float alpha = kUniform ? mat.diffuse.a : s.diffuse[i].a;
-    color[i] = glm::vec4(clampColor(c.r), clampColor(c.g), clampColor(c.b), clampColor(alpha));
-    secondary[i] = glm::vec3(clampColor(sec.r), clampColor(sec.g), clampColor(sec.b));
+template <class T, std::size_t... kBits>
+constexpr std::array<LightKernel<T>, sizeof...(kBits)> lightKernels(std::index_sequence<kBits...>) {
+  return {&accumulateLight<T, unsigned(kBits)>...};
+}
+
+template <class T>
+constexpr auto kLightKernels = lightKernels<T>(std::make_index_sequence<32>());
+
+template <class T>
+void lightFace(const VertexPlan& plan, const VertexBatch& batch, int face, LightingArrays<T>& s,
+               const ColorTarget& out) {
+  const std::size_t n = batch.size();
+  const Material& mat = plan.material[std::size_t(face)];
+  const bool uniform = batch.materialIndex.empty() && !colorMaterialApplies(plan, face);
+  if (!uniform) fillMaterials(plan, batch, face, s);
+  const Vec3<T> sceneAmbient(glm::vec3(plan.lightModelAmbient));
+  s.accum.ensure(n);
+  s.spec.ensure(n);
+  const Vec3<T> uniformAccum =
+      Vec3<T>(glm::vec3(mat.emission)) + Vec3<T>(glm::vec3(mat.ambient)) * sceneAmbient;
+  for (std::size_t i = 0; i < n; i += kLanes) {
+    for (int c = 0; c < 3; ++c) {
+      const V4<T> a = uniform
+                          ? splat4(uniformAccum[c])
+                          : load4(s.emission[c] + i) + load4(s.ambient[c] + i) * sceneAmbient[c];
+      store4(s.accum[c] + i, a);
+      store4(s.spec[c] + i, V4<T>{});
+    }
   }
+  const T sign = face == 0 ? T(1) : T(-1);
+  for (int l = 0; l < plan.numLights; ++l) {
+    const LightSetup<T> L = setupLight<T>(plan.lights[std::size_t(l)], mat);
+    unsigned bits = 0;
+    if (L.local) bits |= kLocalBit;
+    if (L.spot) bits |= kSpotBit;
+    if (plan.localViewer) bits |= kLocalViewerBit;
+    if (uniform) bits |= kUniformBit;
+    if (uniform && !L.local && L.specProd == Vec3<T>(0)) bits |= kSpecularZeroBit;
+    kLightKernels<T>[bits](L, sign, n, s);
+  }
+
+  // Clamped, converted to float and transposed: one primary and one
+  // secondary vector per vertex.
+  using F4 = V4<float>;
+  const bool separate = plan.separateSpecular;
+  const F4 uniformAlpha = splat4(mat.diffuse.a);
+  for (std::size_t i = 0; i < n; i += kLanes) {
+    F4 primary[4], secondary[4];
+    for (int c = 0; c < 3; ++c) {
+      const V4<T> a = load4(s.accum[c] + i), sp = load4(s.spec[c] + i);
+      primary[c] = clamp01(__builtin_convertvector(separate ? a : a + sp, F4));
+      secondary[c] = separate ? clamp01(__builtin_convertvector(sp, F4)) : F4{};
+    }
+    primary[3] =
+        clamp01(uniform ? uniformAlpha : __builtin_convertvector(load4(s.diffuse[3] + i), F4));
+    secondary[3] = F4{};
+    F4 p[4], q[4];
+    transpose4(primary, p);
+    transpose4(secondary, q);
+    for (std::size_t k = 0; k < kLanes; ++k) {
+      float* dst = out.base + (i + k) * out.stride;
+      store4(dst, p[k]);
+      store4(dst + 4, q[k]);
+    }
+  }
+}
+
+// Eye positions (P/w) for local lights, and the unit vectors towards a local
+// viewer.
+template <class T>
+void eyePositions(const VertexPlan& plan, const std::vector<glm::dvec4>& eye, std::size_t n,
+                  LightingArrays<T>& s) {
+  s.eyePos.ensure(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::dvec4& e = eye[i];
+    const Vec3<T> p = e.w != 0.0 ? Vec3<T>(glm::dvec3(e) / e.w) : Vec3<T>(glm::dvec3(e));
+    const bool finite = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+    for (int c = 0; c < 3; ++c) s.eyePos[c][i] = finite ? p[c] : T(0);
+  }
+  for (int c = 0; c < 3; ++c) padLanes(s.eyePos[c], n, T(0));
+  if (!plan.localViewer) return;
+  s.toViewer.ensure(n);
+  for (std::size_t i = 0; i < n; i += kLanes) {
+    const Lanes3<T> e = load3(s.eyePos, i);
+    store3(s.toViewer, i, safeNormalize(Lanes3<T>{-e.x, -e.y, -e.z}));
+  }
+}
+
+template <class T>
+void lightAll(const VertexPlan& plan, const VertexBatch& batch, const std::vector<glm::dvec4>& eye,
+              LightingArrays<T>& s, const ColorTarget faces[2]) {
+  transformNormals(plan, batch, s.normal);
+  if (lightingNeedsEye(plan)) eyePositions(plan, eye, batch.size(), s);
+  const int count = plan.twoSide ? 2 : 1;
+  for (int f = 0; f < count; ++f) lightFace(plan, batch, f, s, faces[f]);
 }
 
 }  // namespace
 
-void transformNormals(const VertexPlan& plan, const VertexBatch& batch,
-                      std::vector<glm::vec3>& out) {
+template <class T>
+void transformNormals(const VertexPlan& plan, const VertexBatch& batch, SoaArrays<T, 3>& out) {
   const std::size_t n = batch.size();
-  out.resize(n);
-  const bool haveNormals = batch.normal.size() == n;
-  const glm::mat3 m = plan.normalMatrix;
-  for (std::size_t i = 0; i < n; ++i)
-    out[i] = m * (haveNormals ? batch.normal[i] : glm::vec3(0.0f, 0.0f, 1.0f));
-  if (plan.normalMode == NormalMode::Rescale) {
-    for (std::size_t i = 0; i < n; ++i) out[i] *= plan.rescaleFactor;
-  } else if (plan.normalMode == NormalMode::Normalize) {
-    for (std::size_t i = 0; i < n; ++i) out[i] = safeNormalize(out[i]);
+  out.ensure(n);
+  if (batch.normal.size() == n) {
+    const glm::vec3* src = batch.normal.data();
+    for (std::size_t i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c) out[c][i] = T(src[i][c]);
+  } else {
+    for (std::size_t i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c) out[c][i] = T(c == 2);
   }
-  // A singular modelview gives inf/nan normals: light them as zero normals.
-  for (std::size_t i = 0; i < n; ++i)
-    if (!finite3(out[i])) out[i] = glm::vec3(0.0f);
+  for (int c = 0; c < 3; ++c) padLanes(out[c], n, T(c == 2));
+  const glm::mat<3, 3, T, glm::defaultp> m(plan.normalMatrix);
+  for (std::size_t i = 0; i < n; i += kLanes) {
+    const Lanes3<T> v = load3(out, i);
+    Lanes3<T> r;
+    V4<T>* rc[3] = {&r.x, &r.y, &r.z};
+    for (int c = 0; c < 3; ++c) *rc[c] = (m[0][c] * v.x + m[1][c] * v.y) + m[2][c] * v.z;
+    if (plan.normalMode == NormalMode::Rescale) {
+      const T f = T(plan.rescaleFactor);
+      r = {r.x * f, r.y * f, r.z * f};
+    } else if (plan.normalMode == NormalMode::Normalize) {
+      r = safeNormalize(r);
+    }
+    // A singular modelview gives inf/nan normals: light them as zero normals.
+    const auto finite = (r.x - r.x == T(0)) & (r.y - r.y == T(0)) & (r.z - r.z == T(0));
+    store3(out, i,
+           Lanes3<T>{finite ? r.x : V4<T>{}, finite ? r.y : V4<T>{}, finite ? r.z : V4<T>{}});
+  }
+}
+
+template void transformNormals<float>(const VertexPlan&, const VertexBatch&, SoaArrays<float, 3>&);
+template void transformNormals<double>(const VertexPlan&, const VertexBatch&,
+                                       SoaArrays<double, 3>&);
+
+bool lightingNeedsEye(const VertexPlan& plan) {
+  if (plan.localViewer) return true;
+  for (int l = 0; l < plan.numLights; ++l)
+    if (plan.lights[std::size_t(l)].positionEye.w != 0.0f) return true;
+  return false;
+}
+
+ColorTarget colorTarget(raster::Vertex* win) {
+  static_assert(raster::kSecondaryR == raster::kColorR + 4 && raster::kFog == raster::kColorR + 7);
+  static_assert(sizeof(raster::Vertex) % sizeof(float) == 0);
+  return {
+      reinterpret_cast<float*>(win) + offsetof(raster::Vertex, v) / sizeof(float) + raster::kColorR,
+      sizeof(raster::Vertex) / sizeof(float)};
+}
+
+ColorTarget colorTarget(LitColor* colors) {
+  static_assert(sizeof(LitColor) == 8 * sizeof(float));
+  return {reinterpret_cast<float*>(colors), 8};
+}
+
+void lightVertices(const VertexPlan& plan, const VertexBatch& batch,
+                   const std::vector<glm::dvec4>& eye, LightingScratch& s,
+                   const ColorTarget faces[2]) {
+  if (plan.precision == VertexPrecision::Double)
+    lightAll(plan, batch, eye, s.d, faces);
+  else
+    lightAll(plan, batch, eye, s.f, faces);
 }
 
 void lightVertices(const VertexPlan& plan, const VertexBatch& batch,
                    const std::vector<glm::dvec4>& eye, LightingScratch& s, LitColors& out) {
-  const std::size_t n = batch.size();
-  transformNormals(plan, batch, s.normal);
-  s.eyePos.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const glm::dvec4& e = eye[i];
-    const glm::vec3 p = e.w != 0.0 ? glm::vec3(glm::dvec3(e) / e.w) : glm::vec3(glm::dvec3(e));
-    s.eyePos[i] = finite3(p) ? p : glm::vec3(0.0f);
-  }
-  const int faces = plan.twoSide ? 2 : 1;
-  for (int f = 0; f < faces; ++f) {
-    const bool uniform = batch.materialIndex.empty() && !colorMaterialApplies(plan, f);
-    const Material& mat = plan.material[std::size_t(f)];
-    if (uniform) {
-      lightFace<true>(plan, mat, f, n, s, out);
-    } else {
-      fillMaterials(plan, batch, f, s);
-      lightFace<false>(plan, mat, f, n, s, out);
-    }
-  }
+  for (auto& f : out.face) f.ensure(batch.size());
+  const ColorTarget faces[2] = {colorTarget(out.face[0].data()), colorTarget(out.face[1].data())};
+  lightVertices(plan, batch, eye, s, faces);
 }
 
 }  // namespace softgl::pipeline

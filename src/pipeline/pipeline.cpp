@@ -37,7 +37,7 @@ class RasterizerSink final : public PrimitiveSink {
 // GL 1.4 §3.3: derived point sizes from the eye distance of each vertex.
 void setPointSizes(const VertexPlan& plan, ShadedVertices& sv) {
   const glm::vec3 k = plan.pointDistanceAttenuation;
-  const std::size_t n = sv.win.size();
+  const std::size_t n = sv.count;
   const bool haveEye = sv.eye.size() == n;
   for (std::size_t i = 0; i < n; ++i) {
     const double d = haveEye ? glm::length(glm::dvec3(sv.eye[i])) : 0.0;
@@ -54,7 +54,6 @@ void setPointSizes(const VertexPlan& plan, ShadedVertices& sv) {
 struct Pipeline::Impl {
   ShadedVertices sv;
   LightingScratch lightScratch;
-  LitColors lit;
   Assembly assembly;
   OutputScratch output;
   TexCoordScratch texScratch;
@@ -71,15 +70,12 @@ void Pipeline::ImplDeleter::operator()(Impl* p) const {
 // into sv.win; back colours when two-sided lighting is on.
 void Pipeline::Impl::shade(const VertexPlan& plan, const VertexBatch& batch) {
   const std::size_t n = batch.size();
-  sv.win.resize(n);
+  sv.win.ensure(n);
   sv.twoSided = plan.lighting && plan.twoSide;
   if (plan.lighting) {
-    lightVertices(plan, batch, sv.eye, lightScratch, lit);
-    for (std::size_t i = 0; i < n; ++i) setColors(sv.win[i], lit.color[0][i], lit.secondary[0][i]);
-    if (sv.twoSided) {
-      sv.backColor.swap(lit.color[1]);
-      sv.backSecondary.swap(lit.secondary[1]);
-    }
+    if (sv.twoSided) sv.lit.face[1].ensure(n);
+    const ColorTarget faces[2] = {colorTarget(sv.win.data()), colorTarget(sv.lit.face[1].data())};
+    lightVertices(plan, batch, sv.eye, lightScratch, faces);
   } else if (batch.color.size() == n) {
     const bool haveSecondary = batch.secondaryColor.size() == n;
     for (std::size_t i = 0; i < n; ++i) {
@@ -95,17 +91,17 @@ void Pipeline::Impl::shade(const VertexPlan& plan, const VertexBatch& batch) {
   setFog(plan.fog, batch, sv);
   if (plan.pointAttenuation) setPointSizes(plan, sv);
   // Only the live units' coordinates: the rasterizer reads no others.
-  if (plan.texcoord.liveUnits) texCoordVertices(plan, batch, sv.eye, texScratch, sv.win);
-  for (std::size_t i = 0; i < n; ++i)
-    if (sv.outcode[i] == 0) toWindow(plan, sv.clip[i], sv.win[i]);
+  if (plan.texcoord.liveUnits) texCoordVertices(plan, batch, sv.eye, texScratch, sv.win.data());
+  windowVertices(plan, sv);
 }
 
 void Pipeline::Impl::draw(const VertexPlan& plan, Primitive prim, const VertexBatch& batch,
                           PrimitiveSink& sink) {
   const std::size_t n = batch.size();
   if (n == 0) return;
-  const bool needEye = plan.lighting || plan.clipPlaneMask != 0 || plan.texcoord.needEye ||
-                       plan.pointAttenuation || (plan.fog.enabled && !plan.fog.fromCoordinate);
+  const bool needEye = (plan.lighting && lightingNeedsEye(plan)) || plan.clipPlaneMask != 0 ||
+                       plan.texcoord.needEye || plan.pointAttenuation ||
+                       (plan.fog.enabled && !plan.fog.fromCoordinate);
   transformVertices(plan, batch, needEye, sv);
   shade(plan, batch);
   assemble(prim, uint32_t(n), assembly, batch.continuation);
@@ -113,10 +109,6 @@ void Pipeline::Impl::draw(const VertexPlan& plan, Primitive prim, const VertexBa
   for (uint32_t i : assembly.points) out.point(i);
   for (const LineRef& l : assembly.lines) out.line(l);
   for (const PolygonRef& p : assembly.polygons) out.polygon(assembly.indices.data() + p.first, p);
-  if (sv.twoSided) {  // give the buffers back to the lighting stage for reuse
-    sv.backColor.swap(lit.color[1]);
-    sv.backSecondary.swap(lit.secondary[1]);
-  }
 }
 
 void Pipeline::drawTo(const VertexPlan& plan, Primitive prim, const VertexBatch& batch,
@@ -139,12 +131,8 @@ void Pipeline::shadePoint(const VertexPlan& plan, const VertexBatch& batch, Shad
   out.outcode = p.sv.outcode[0];
   out.visible = out.outcode == 0;
   out.win = p.sv.win[0];
-  out.clip = p.sv.clip[0];
+  out.clip = p.sv.clip(0);
   out.eye = p.sv.eye.empty() ? glm::dvec4(0.0) : p.sv.eye[0];
-  if (p.sv.twoSided) {  // as draw(): the lighting stage keeps its buffers
-    p.sv.backColor.swap(p.lit.color[1]);
-    p.sv.backSecondary.swap(p.lit.secondary[1]);
-  }
 }
 
 void Pipeline::draw(const VertexPlan& plan, Primitive prim, const VertexBatch& batch,

@@ -27,7 +27,14 @@ enum class ColorMaterialMode : uint8_t { Ambient, Diffuse, Specular, Emission, A
 enum class NormalMode : uint8_t { AsIs, Normalize, Rescale };
 enum class PolygonMode : uint8_t { Point, Line, Fill };
 
+// Arithmetic of the transform and lighting stages. Float is the default (clip
+// coordinates as Mesa computes them, double where float would overflow);
+// Double computes clip coordinates (from these matrices), normals and
+// lighting in double.
+enum class VertexPrecision : uint8_t { Float, Double };
+
 struct VertexPlan {
+  VertexPrecision precision = VertexPrecision::Float;
   glm::mat4 modelview{1.0f};
   glm::mat4 projection{1.0f};
   glm::mat3 normalMatrix{1.0f};  // inverse transpose of the modelview's upper 3x3

@@ -12,12 +12,13 @@ constexpr int kColorSlots = raster::kSecondaryB + 1;  // primary RGBA + secondar
 
 // Twice the signed window-space area of the polygon (GL 1.5 eq. 2.6).
 double windowArea2(const ShadedVertices& sv, const uint32_t* idx, uint32_t n) {
+  const auto edge = [&sv, idx](uint32_t j, uint32_t k) {
+    const raster::Vertex& p = sv.win[idx[j]];
+    const raster::Vertex& q = sv.win[idx[k]];
+    return double(p.x) * double(q.y) - double(q.x) * double(p.y);
+  };
   double a = 0;
-  for (uint32_t k = 0; k < n; ++k) {
-    const raster::Vertex& p = sv.win[idx[k]];
-    const raster::Vertex& q = sv.win[idx[(k + 1) % n]];
-    a += double(p.x) * double(q.y) - double(q.x) * double(p.y);
-  }
+  for (uint32_t k = 0; k < n; ++k) a += edge(k, k + 1 < n ? k + 1 : 0);
   return a;
 }
 
@@ -25,12 +26,12 @@ double windowArea2(const ShadedVertices& sv, const uint32_t* idx, uint32_t n) {
 // det[(x,y,w)_0; (x,y,w)_i; (x,y,w)_i+1] summed over a fan has the sign of the
 // window area of the visible (w > 0) part, whatever the signs of the w.
 double homogeneousArea(const ShadedVertices& sv, const uint32_t* idx, uint32_t n) {
-  const glm::dvec4& h0 = sv.clip[idx[0]];
+  const glm::dvec4 h0 = sv.clip(idx[0]);
   const glm::dvec3 p0(h0.x, h0.y, h0.w);
   double a = 0;
   for (uint32_t k = 1; k + 1 < n; ++k) {
-    const glm::dvec4& h1 = sv.clip[idx[k]];
-    const glm::dvec4& h2 = sv.clip[idx[k + 1]];
+    const glm::dvec4 h1 = sv.clip(idx[k]);
+    const glm::dvec4 h2 = sv.clip(idx[k + 1]);
     a += glm::dot(p0, glm::cross(glm::dvec3(h1.x, h1.y, h1.w), glm::dvec3(h2.x, h2.y, h2.w)));
   }
   return a;
@@ -76,7 +77,8 @@ void fixInvW(raster::Vertex* v, const double* w, std::size_t n) {
 void PrimitiveOutput::loadWindow(uint32_t i, bool back, raster::Vertex& v) const {
   v = sv_.win[i];
   if (!back) return;
-  setColors(v, sv_.backColor[i], sv_.backSecondary[i]);
+  const LitColor& c = sv_.lit.face[1][i];
+  setColors(v, c.primary, glm::vec3(c.secondary));
 }
 
 void PrimitiveOutput::applyFlat(raster::Vertex& v, uint32_t provoking, bool back) const {
@@ -86,15 +88,15 @@ void PrimitiveOutput::applyFlat(raster::Vertex& v, uint32_t provoking, bool back
 }
 
 void PrimitiveOutput::loadClipVertex(uint32_t i, bool edge, ClipVertex& cv) const {
-  cv.clip = sv_.clip[i];
+  cv.clip = sv_.clip(i);
   if (plan_.clipPlaneMask != 0)
     cv.userDist = sv_.userDist[i];
   else
     cv.userDist.fill(0.0);
   cv.v = sv_.win[i].v;
   if (sv_.twoSided) {
-    cv.backColor = sv_.backColor[i];
-    cv.backSecondary = sv_.backSecondary[i];
+    cv.backColor = sv_.lit.face[1][i].primary;
+    cv.backSecondary = glm::vec3(sv_.lit.face[1][i].secondary);
   } else {
     cv.backColor = glm::vec4(0.0f);
     cv.backSecondary = glm::vec3(0.0f);
@@ -122,14 +124,22 @@ float PrimitiveOutput::offsetFor(const raster::Vertex* v, std::size_t n) const {
 }
 
 void PrimitiveOutput::polygon(const uint32_t* idx, const PolygonRef& p) {
+  if (p.count == 3)
+    polygonOf<3>(idx, p);
+  else
+    polygonOf<0>(idx, p);
+}
+
+template <uint32_t kCount>
+void PrimitiveOutput::polygonOf(const uint32_t* idx, const PolygonRef& p) {
+  const uint32_t count = kCount != 0 ? kCount : p.count;
   uint16_t orCode = 0, andCode = 0xFFFF;
-  for (uint32_t k = 0; k < p.count; ++k) {
+  for (uint32_t k = 0; k < count; ++k) {
     orCode |= sv_.outcode[idx[k]];
     andCode &= sv_.outcode[idx[k]];
   }
   if ((orCode & kOutInvalid) || andCode != 0) return;
-  const double area =
-      orCode == 0 ? windowArea2(sv_, idx, p.count) : homogeneousArea(sv_, idx, p.count);
+  const double area = orCode == 0 ? windowArea2(sv_, idx, count) : homogeneousArea(sv_, idx, count);
   const bool front = plan_.frontFaceCCW ? area > 0 : area < 0;
   if (plan_.cullEnabled &&
       (plan_.cullFace == Face::FrontAndBack || (plan_.cullFace == Face::Front) == front))
@@ -140,10 +150,11 @@ void PrimitiveOutput::polygon(const uint32_t* idx, const PolygonRef& p) {
     outline(idx, p, orCode, back, mode);
     return;
   }
-  const uint32_t n = p.count;
+  const uint32_t n = count;
   const uint32_t pivot = idx[p.pivot];
+  const auto wrap = [n](uint32_t k) { return k < n ? k : k - n; };  // k < 2n
   for (uint32_t k = 1; k + 1 < n; ++k)
-    fillTriangle(pivot, idx[(p.pivot + k) % n], idx[(p.pivot + k + 1) % n], p.provoking, back);
+    fillTriangle(pivot, idx[wrap(p.pivot + k)], idx[wrap(p.pivot + k + 1)], p.provoking, back);
 }
 
 void PrimitiveOutput::fillTriangle(uint32_t a, uint32_t b, uint32_t c, uint32_t provoking,
@@ -152,11 +163,18 @@ void PrimitiveOutput::fillTriangle(uint32_t a, uint32_t b, uint32_t c, uint32_t 
   if ((oa & ob & oc) != 0) return;
   const uint16_t orCode = oa | ob | oc;
   if (orCode == 0) {
+    const raster::Vertex &wa = sv_.win[a], &wb = sv_.win[b], &wc = sv_.win[c];
+    // Nothing to change in the vertices: hand over the shaded ones.
+    if (!back && !plan_.flatShade && !plan_.offsetFill && usableInvW(wa.invW) &&
+        usableInvW(wb.invW) && usableInvW(wc.invW)) {
+      sink_.triangle(wa, wb, wc, 0.0f);
+      return;
+    }
     raster::Vertex v[3];
     loadWindow(a, back, v[0]);
     loadWindow(b, back, v[1]);
     loadWindow(c, back, v[2]);
-    const double w[3] = {sv_.clip[a].w, sv_.clip[b].w, sv_.clip[c].w};
+    const double w[3] = {sv_.clipW(a), sv_.clipW(b), sv_.clipW(c)};
     if (plan_.flatShade) applyFlat(v[0], provoking, back);
     const float offset = plan_.offsetFill ? offsetFor(v, 3) : 0.0f;
     fixInvW(v, w, 3);
@@ -186,7 +204,7 @@ void PrimitiveOutput::outline(const uint32_t* idx, const PolygonRef& p, uint16_t
     s_.edge.resize(p.count);
     for (uint32_t k = 0; k < p.count; ++k) {
       loadWindow(idx[k], back, s_.win[k]);
-      s_.w[k] = sv_.clip[idx[k]].w;
+      s_.w[k] = sv_.clipW(idx[k]);
       s_.edge[k] = !p.edgeFlags || edgeFlag(idx[k]);
     }
   } else {
@@ -230,8 +248,8 @@ void PrimitiveOutput::line(const LineRef& l) {
   if ((oa | ob) == 0) {
     loadWindow(l.a, false, v[0]);
     loadWindow(l.b, false, v[1]);
-    w[0] = sv_.clip[l.a].w;
-    w[1] = sv_.clip[l.b].w;
+    w[0] = sv_.clipW(l.a);
+    w[1] = sv_.clipW(l.b);
   } else {
     ClipVertex ca, cb;
     loadClipVertex(l.a, true, ca);
@@ -252,7 +270,7 @@ void PrimitiveOutput::line(const LineRef& l) {
 void PrimitiveOutput::point(uint32_t i) {
   if (sv_.outcode[i] != 0) return;  // a point outside the view volume is culled
   raster::Vertex v = sv_.win[i];
-  const double w = sv_.clip[i].w;
+  const double w = sv_.clipW(i);
   fixInvW(&v, &w, 1);
   sink_.point(v, 0.0f);
 }

@@ -32,6 +32,9 @@ class PrimitiveOutput {
   void point(uint32_t i);
 
  private:
+  // polygon() for kCount vertices (0: p.count), so that triangles run unrolled.
+  template <uint32_t kCount>
+  void polygonOf(const uint32_t* idx, const PolygonRef& p);
   void fillTriangle(uint32_t a, uint32_t b, uint32_t c, uint32_t provoking, bool back);
   void outline(const uint32_t* idx, const PolygonRef& p, uint16_t orCode, bool back,
                PolygonMode mode);

@@ -1,12 +1,14 @@
 #pragma once
-// Per-vertex results of the vertex stages for one batch, in structure-of-
-// arrays form, reused between draws (vectors keep their capacity).
+// Per-vertex results of the vertex stages for one batch, reused between draws
+// (nothing is allocated once the largest batch has been seen). Clip
+// coordinates are kept one array per component for the four-wide stages.
 #include <array>
 #include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "pipeline/scratch_array.hpp"
 #include "raster/vertex.hpp"
 
 namespace softgl::pipeline {
@@ -22,17 +24,45 @@ constexpr int kFrustumPlaneCount = 7;
 // Any positive value works because clipped vertices satisfy |x|,|y|,|z| <= w.
 constexpr double kMinClipW = 1e-200;
 
+// One face's lit colours of a vertex, clamped to [0,1]: the primary colour,
+// then the secondary (the specular term when separate, else 0) and a spare
+// fourth float, laid out as a raster::Vertex's colour varyings are.
+struct LitColor {
+  glm::vec4 primary;
+  glm::vec4 secondary;
+};
+
+// [0] front, [1] back (back only with two-sided lighting).
+struct LitColors {
+  ScratchArray<LitColor> face[2];
+};
+
 struct ShadedVertices {
-  std::vector<glm::dvec4> eye;                  // only when a stage needs eye coordinates
-  std::vector<glm::dvec4> clip;                 // double: object coordinates up to 1e38 stay finite
+  std::size_t count = 0;
+  // Clip coordinates in float (x, y, z, w arrays). When a vertex of the batch
+  // overflows float, or the plan asks for double precision, `clipDouble`
+  // holds every vertex's clip coordinates instead (object coordinates up to
+  // 1e38 stay finite there).
+  SoaArrays<float, 4> clipFloat;
+  bool useClipDouble = false;
+  std::vector<glm::dvec4> clipDouble;
+  std::vector<glm::dvec4> eye;                  // only when a stage reads eye coordinates
   std::vector<std::array<double, 6>> userDist;  // eye-space plane distances (clipPlaneMask)
-  std::vector<uint16_t> outcode;
+  ScratchArray<uint16_t> outcode;
   // Window position (valid when outcode == 0) and front varyings.
-  std::vector<raster::Vertex> win;
-  // Back-face colours for two-sided lighting.
+  ScratchArray<raster::Vertex> win;
+  // With two-sided lighting lit.face[1] holds the back-face colours that
+  // back-facing polygons take (the front ones are in win).
   bool twoSided = false;
-  std::vector<glm::vec4> backColor;
-  std::vector<glm::vec3> backSecondary;
+  LitColors lit;
+
+  glm::dvec4 clip(std::size_t i) const {
+    if (useClipDouble) return clipDouble[i];
+    return {clipFloat[0][i], clipFloat[1][i], clipFloat[2][i], clipFloat[3][i]};
+  }
+  double clipW(std::size_t i) const {
+    return useClipDouble ? clipDouble[i].w : double{clipFloat[3][i]};
+  }
 };
 
 // Primary (RGBA) and secondary (RGB) colour varyings of a vertex.

@@ -17,7 +17,7 @@ bool usesReflection(const TexCoordUnitPlan& u) {
 }
 
 // r = u - 2 n' (n' . u), u the unit vector from the eye to the vertex.
-void reflections(const std::vector<glm::dvec4>& eye, const std::vector<glm::vec3>& normal,
+void reflections(const std::vector<glm::dvec4>& eye, const SoaArrays<float, 3>& normal,
                  std::vector<glm::vec3>& out) {
   const std::size_t n = eye.size();
   out.resize(n);
@@ -26,7 +26,7 @@ void reflections(const std::vector<glm::dvec4>& eye, const std::vector<glm::vec3
     const glm::dvec3 e(eye[i]);
     const double len = glm::length(e);
     const glm::vec3 u = len > 0.0 && std::isfinite(len) ? glm::vec3(e / len) : glm::vec3(0.0f);
-    const glm::vec3& nn = normal[i];
+    const glm::vec3 nn(normal[0][i], normal[1][i], normal[2][i]);
     out[i] = u - 2.0f * nn * glm::dot(nn, u);
   }
 }
@@ -55,7 +55,7 @@ void generate(const TexCoordUnitPlan& up, int k, const VertexBatch& batch,
       for (std::size_t i = 0; i < n; ++i) coord[i][k] = s.reflect[i][k];
       break;
     case TexGenMode::NormalMap:
-      for (std::size_t i = 0; i < n; ++i) coord[i][k] = s.normal[i][k];
+      for (std::size_t i = 0; i < n; ++i) coord[i][k] = s.normal[k][i];
       break;
   }
 }
@@ -81,8 +81,7 @@ void selectCoordUnits(TexCoordPlan& tp, uint8_t units) {
 }
 
 void texCoordVertices(const VertexPlan& plan, const VertexBatch& batch,
-                      const std::vector<glm::dvec4>& eye, TexCoordScratch& s,
-                      std::vector<raster::Vertex>& win) {
+                      const std::vector<glm::dvec4>& eye, TexCoordScratch& s, raster::Vertex* win) {
   const TexCoordPlan& tp = plan.texcoord;
   const std::size_t n = batch.size();
   if (tp.needNormal) transformNormals(plan, batch, s.normal);

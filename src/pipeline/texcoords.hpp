@@ -6,12 +6,13 @@
 #include <glm/glm.hpp>
 
 #include "pipeline/plan.hpp"
+#include "pipeline/scratch_array.hpp"
 #include "raster/vertex.hpp"
 
 namespace softgl::pipeline {
 
 struct TexCoordScratch {
-  std::vector<glm::vec3> normal;   // eye-space normals (sphere/reflection/normal map)
+  SoaArrays<float, 3> normal;      // eye-space normals (sphere/reflection/normal map)
   std::vector<glm::vec3> reflect;  // reflection vectors (sphere/reflection map)
   std::vector<glm::vec4> coord;    // one unit's (s,t,r,q)
 };
@@ -22,10 +23,9 @@ struct TexCoordScratch {
 // needNormal from tp.units, which validate fills for every unit.
 void selectCoordUnits(TexCoordPlan& tp, uint8_t units);
 
-// Writes varyings kTexCoord0 + 4u .. +3 of win[i] for each unit in
+// Writes varyings kTexCoord0 + 4u .. +3 of win[0..batch.size()) for each unit in
 // plan.texcoord.liveUnits. `eye` holds eye coordinates when plan.texcoord.needEye.
 void texCoordVertices(const VertexPlan& plan, const VertexBatch& batch,
-                      const std::vector<glm::dvec4>& eye, TexCoordScratch& s,
-                      std::vector<raster::Vertex>& win);
+                      const std::vector<glm::dvec4>& eye, TexCoordScratch& s, raster::Vertex* win);
 
 }  // namespace softgl::pipeline

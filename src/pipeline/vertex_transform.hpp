@@ -7,7 +7,8 @@
 
 namespace softgl::pipeline {
 
-// Fills out.clip, out.outcode, and out.eye / out.userDist when needed.
+// Fills out's clip coordinates and outcodes, and out.eye / out.userDist when
+// needed; out.count = batch.size().
 void transformVertices(const VertexPlan& plan, const VertexBatch& batch, bool needEye,
                        ShadedVertices& out);
 
@@ -34,5 +35,9 @@ inline double frustumDistance(const glm::dvec4& c, int p) {
 // Perspective division and viewport transform of a clip-space point that is
 // inside the view volume (w > 0). Sets x, y, z and invW.
 void toWindow(const VertexPlan& plan, const glm::dvec4& clip, raster::Vertex& v);
+
+// toWindow for every vertex of the batch into sv.win (those outside the view
+// volume get values nobody reads).
+void windowVertices(const VertexPlan& plan, ShadedVertices& sv);
 
 }  // namespace softgl::pipeline

@@ -48,9 +48,24 @@ struct Lit {
     test::addVertex(batch, glm::vec4(pos, 1.0f), color, normal);
     eye.emplace_back(glm::dvec3(pos), 1.0);
   }
-  void run(const VertexPlan& p) { lightVertices(p, batch, eye, scratch, out); }
-  glm::vec4 front(std::size_t i = 0) const { return out.color[0][i]; }
-  glm::vec4 back(std::size_t i = 0) const { return out.color[1][i]; }
+  // Lights in float, and checks that the double path (VertexPrecision::Double)
+  // agrees to float precision.
+  void run(const VertexPlan& p) {
+    VertexPlan d = p;
+    d.precision = VertexPrecision::Double;
+    LitColors ref;
+    lightVertices(d, batch, eye, scratch, ref);
+    lightVertices(p, batch, eye, scratch, out);
+    for (int f = 0; f < (p.twoSide ? 2 : 1); ++f) {
+      for (std::size_t i = 0; i < batch.size(); ++i) {
+        const LitColor &a = out.face[f][i], &b = ref.face[f][i];
+        for (int k = 0; k < 4; ++k) EXPECT_NEAR(a.primary[k], b.primary[k], 1e-5f);
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(a.secondary[k], b.secondary[k], 1e-5f);
+      }
+    }
+  }
+  glm::vec4 front(std::size_t i = 0) const { return out.face[0][i].primary; }
+  glm::vec4 back(std::size_t i = 0) const { return out.face[1][i].primary; }
 };
 
 void expectColor(glm::vec4 c, float r, float g, float b, float a) {
@@ -246,12 +261,12 @@ TEST(PipelineLighting, SeparateSpecularGoesToSecondary) {
   lit.add({0, 0, 0}, {0, 0, 1});
   lit.run(p);
   expectColor(lit.front(), 0.75f, 0.75f, 0.75f, 1);
-  EXPECT_NEAR(lit.out.secondary[0][0].r, 0.0f, kEps);
+  EXPECT_NEAR(lit.out.face[0][0].secondary.r, 0.0f, kEps);
   p.separateSpecular = true;
   lit.run(p);
   expectColor(lit.front(), 0.25f, 0.25f, 0.25f, 1);
-  EXPECT_NEAR(lit.out.secondary[0][0].r, 0.5f, kEps);
-  EXPECT_NEAR(lit.out.secondary[0][0].b, 0.5f, kEps);
+  EXPECT_NEAR(lit.out.face[0][0].secondary.r, 0.5f, kEps);
+  EXPECT_NEAR(lit.out.face[0][0].secondary.b, 0.5f, kEps);
 }
 
 TEST(PipelineLighting, NormalizeAndRescaleUndoAScaledModelview) {

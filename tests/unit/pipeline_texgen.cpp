@@ -22,7 +22,7 @@ struct Scene {
   glm::vec4 run(std::size_t i, int u = 0) {
     plan.texcoord.needEye = plan.texcoord.needNormal = true;  // as buildTextureEnvPlans would
     win.assign(batch.size(), raster::Vertex{});
-    texCoordVertices(plan, batch, eye, scratch, win);
+    texCoordVertices(plan, batch, eye, scratch, win.data());
     const std::size_t b = std::size_t(raster::kTexCoord0 + 4 * u);
     return {win[i].v[b], win[i].v[b + 1], win[i].v[b + 2], win[i].v[b + 3]};
   }
@@ -103,7 +103,7 @@ TEST(PipelineTexgen, OnlyLiveUnitsAreWritten) {
   s.win.assign(1, raster::Vertex{});
   s.win[0].v.fill(-7.0f);
   s.plan.texcoord.needEye = s.plan.texcoord.needNormal = false;  // object linear needs neither
-  texCoordVertices(s.plan, s.batch, s.eye, s.scratch, s.win);
+  texCoordVertices(s.plan, s.batch, s.eye, s.scratch, s.win.data());
   EXPECT_EQ(s.win[0].v[raster::kTexCoord0], -7.0f);  // unit 0 untouched
   EXPECT_EQ(s.win[0].v[raster::kTexCoord0 + 8], 1.0f);
   EXPECT_EQ(s.win[0].v[raster::kTexCoord0 + 11], 1.0f);
@@ -120,8 +120,8 @@ namespace {
 TEST(PipelineTexgen, SelectCoordUnits) {
   TexCoordPlan tp;
   tp.units[1].genMask = 0xF;  // wholly generated: nothing to record
-  tp.units[1].mode = {TexGenMode::ObjectLinear, TexGenMode::ObjectLinear,
-                      TexGenMode::ObjectLinear, TexGenMode::ObjectLinear};
+  tp.units[1].mode = {TexGenMode::ObjectLinear, TexGenMode::ObjectLinear, TexGenMode::ObjectLinear,
+                      TexGenMode::ObjectLinear};
   tp.units[2].genMask = 0x1;
   tp.units[2].mode[0] = TexGenMode::SphereMap;
   selectCoordUnits(tp, 0x3);

@@ -13,16 +13,15 @@ void addPolygon(Assembly& out, std::initializer_list<uint32_t> idx, uint32_t pro
   out.polygons.push_back({first, uint32_t(idx.size()), provoking, pivot, edgeFlags});
 }
 
-// Independent triangles and quads and GL_POLYGON take the vertices in order:
-// their index list is the identity.
 void identityIndices(Assembly& out, uint32_t n) {
-  out.indices.resize(n);
-  for (uint32_t i = 0; i < n; ++i) out.indices[i] = i;
+  out.inOrder = true;
+  for (auto i = uint32_t(out.identity.size()); i < n; ++i) out.identity.push_back(i);
 }
 
 }  // namespace
 
 void assemble(Primitive prim, uint32_t n, Assembly& out, const BatchContinuation& cont) {
+  out.inOrder = false;
   out.indices.clear();
   out.polygons.clear();
   out.lines.clear();

@@ -37,6 +37,12 @@ struct Assembly {
   std::vector<PolygonRef> polygons;
   std::vector<LineRef> lines;
   std::vector<uint32_t> points;
+  // Independent triangles and quads and GL_POLYGON take the vertices in
+  // order: their polygons index 0, 1, 2, ... (kept between batches).
+  bool inOrder = false;
+  std::vector<uint32_t> identity;
+  // What PolygonRef::first indexes.
+  const uint32_t* polygonIndices() const { return inOrder ? identity.data() : indices.data(); }
 };
 
 // Fills `out` (cleared first) for `count` vertices of primitive type `prim`.

@@ -245,6 +245,7 @@ void accumulateLight(const LightSetup<T>& light, T normalSign, std::size_t n,
       for (std::size_t k = 0; k < kLanes; ++k)
         if (specular[k])
           f[k] = att[k] * std::pow(nDotH[k], kUniform ? L.shininess : s.shininess[i + k]);
+#pragma GCC unroll 3
       for (int c = 0; c < 3; ++c) {
         const V product = kUniform ? splat4(L.specProd[c]) : load4(s.specular[c] + i) * L.ls[c];
         const V sp = load4(s.spec[c] + i);
@@ -280,13 +281,24 @@ void lightFace(const VertexPlan& plan, const VertexBatch& batch, int face, Light
   s.spec.ensure(n);
   const Vec3<T> uniformAccum =
       Vec3<T>(glm::vec3(mat.emission)) + Vec3<T>(glm::vec3(mat.ambient)) * sceneAmbient;
-  for (std::size_t i = 0; i < n; i += kLanes) {
-    for (int c = 0; c < 3; ++c) {
-      const V4<T> a = uniform
-                          ? splat4(uniformAccum[c])
-                          : load4(s.emission[c] + i) + load4(s.ambient[c] + i) * sceneAmbient[c];
-      store4(s.accum[c] + i, a);
-      store4(s.spec[c] + i, V4<T>{});
+  for (int c = 0; c < 3; ++c) {
+    T* accum = s.accum[c];
+    T* spec = s.spec[c];
+    // The specular sums are cleared in the same loops (not as a memset of
+    // their own, which costs an instruction per byte under callgrind).
+    if (uniform) {
+      const V4<T> a = splat4(uniformAccum[c]);
+      for (std::size_t i = 0; i < n; i += kLanes) {
+        store4(accum + i, a);
+        store4(spec + i, V4<T>{});
+      }
+    } else {
+      const T* e = s.emission[c];
+      const T* a = s.ambient[c];
+      for (std::size_t i = 0; i < n; i += kLanes) {
+        store4(accum + i, load4(e + i) + load4(a + i) * sceneAmbient[c]);
+        store4(spec + i, V4<T>{});
+      }
     }
   }
   const T sign = face == 0 ? T(1) : T(-1);
@@ -306,8 +318,11 @@ void lightFace(const VertexPlan& plan, const VertexBatch& batch, int face, Light
   using F4 = V4<float>;
   const bool separate = plan.separateSpecular;
   const F4 uniformAlpha = splat4(mat.diffuse.a);
+  float* const base = out.base;
+  const std::size_t stride = out.stride;
   for (std::size_t i = 0; i < n; i += kLanes) {
     F4 primary[4], secondary[4];
+#pragma GCC unroll 3
     for (int c = 0; c < 3; ++c) {
       const V4<T> a = load4(s.accum[c] + i), sp = load4(s.spec[c] + i);
       primary[c] = clamp01(__builtin_convertvector(separate ? a : a + sp, F4));
@@ -319,8 +334,9 @@ void lightFace(const VertexPlan& plan, const VertexBatch& batch, int face, Light
     F4 p[4], q[4];
     transpose4(primary, p);
     transpose4(secondary, q);
+#pragma GCC unroll 4
     for (std::size_t k = 0; k < kLanes; ++k) {
-      float* dst = out.base + (i + k) * out.stride;
+      float* dst = base + (i + k) * stride;
       store4(dst, p[k]);
       store4(dst + 4, q[k]);
     }
@@ -365,8 +381,14 @@ void transformNormals(const VertexPlan& plan, const VertexBatch& batch, SoaArray
   out.ensure(n);
   if (batch.normal.size() == n) {
     const glm::vec3* src = batch.normal.data();
-    for (std::size_t i = 0; i < n; ++i)
-      for (int c = 0; c < 3; ++c) out[c][i] = T(src[i][c]);
+    T* const x = out[0];
+    T* const y = out[1];
+    T* const z = out[2];
+    for (std::size_t i = 0; i < n; ++i) {
+      x[i] = T(src[i].x);
+      y[i] = T(src[i].y);
+      z[i] = T(src[i].z);
+    }
   } else {
     for (std::size_t i = 0; i < n; ++i)
       for (int c = 0; c < 3; ++c) out[c][i] = T(c == 2);
@@ -377,6 +399,7 @@ void transformNormals(const VertexPlan& plan, const VertexBatch& batch, SoaArray
     const Lanes3<T> v = load3(out, i);
     Lanes3<T> r;
     V4<T>* rc[3] = {&r.x, &r.y, &r.z};
+#pragma GCC unroll 3
     for (int c = 0; c < 3; ++c) *rc[c] = (m[0][c] * v.x + m[1][c] * v.y) + m[2][c] * v.z;
     if (plan.normalMode == NormalMode::Rescale) {
       const T f = T(plan.rescaleFactor);

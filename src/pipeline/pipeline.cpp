@@ -108,7 +108,8 @@ void Pipeline::Impl::draw(const VertexPlan& plan, Primitive prim, const VertexBa
   PrimitiveOutput out(plan, sv, batch.edgeFlag, sink, output);
   for (uint32_t i : assembly.points) out.point(i);
   for (const LineRef& l : assembly.lines) out.line(l);
-  for (const PolygonRef& p : assembly.polygons) out.polygon(assembly.indices.data() + p.first, p);
+  const uint32_t* indices = assembly.polygonIndices();
+  for (const PolygonRef& p : assembly.polygons) out.polygon(indices + p.first, p);
 }
 
 void Pipeline::drawTo(const VertexPlan& plan, Primitive prim, const VertexBatch& batch,

@@ -18,6 +18,7 @@ double windowArea2(const ShadedVertices& sv, const uint32_t* idx, uint32_t n) {
     return double(p.x) * double(q.y) - double(q.x) * double(p.y);
   };
   double a = 0;
+#pragma GCC unroll 3
   for (uint32_t k = 0; k < n; ++k) a += edge(k, k + 1 < n ? k + 1 : 0);
   return a;
 }
@@ -134,6 +135,7 @@ template <uint32_t kCount>
 void PrimitiveOutput::polygonOf(const uint32_t* idx, const PolygonRef& p) {
   const uint32_t count = kCount != 0 ? kCount : p.count;
   uint16_t orCode = 0, andCode = 0xFFFF;
+#pragma GCC unroll 3
   for (uint32_t k = 0; k < count; ++k) {
     orCode |= sv_.outcode[idx[k]];
     andCode &= sv_.outcode[idx[k]];

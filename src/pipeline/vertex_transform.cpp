@@ -1,6 +1,8 @@
 #include "pipeline/vertex_transform.hpp"
 
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 
 #include "pipeline/lanes.hpp"
 
@@ -28,6 +30,7 @@ uint16_t frustumOutcode(const glm::dvec4& c) {
 void loadPositions(const glm::vec4* p, std::size_t avail, F4 out[4]) {
   F4 v[4];
   if (avail >= kLanes) {
+#pragma GCC unroll 4
     for (std::size_t k = 0; k < kLanes; ++k) v[k] = load4(&p[k].x);
   } else {
     for (std::size_t k = 0; k < kLanes; ++k)
@@ -51,6 +54,7 @@ bool clipFloat(const glm::mat4& matrix, const VertexBatch& batch, ShadedVertices
   for (std::size_t i = 0; i < n; i += kLanes) {
     F4 p[4];
     loadPositions(&batch.position[i], n - i, p);
+#pragma GCC unroll 4
     for (int r = 0; r < 4; ++r) {
       const F4 c = (m[0][r] * p[0] + m[1][r] * p[1]) + (m[2][r] * p[2] + m[3][r] * p[3]);
       finite &= c - c == 0.0f;
@@ -74,6 +78,7 @@ void outcodesFloat(ShadedVertices& out) {
     const F4 nw = -w;
     const auto code = ((x < nw) & 1) | ((x > w) & 2) | ((y < nw) & 4) | ((y > w) & 8) |
                       ((z < nw) & 16) | ((z > w) & 32) | ((w <= 0.0f) & 64);
+#pragma GCC unroll 4
     for (std::size_t k = 0; k < kLanes; ++k) oc[i + k] = uint16_t(code[k]);
   }
 }
@@ -147,6 +152,9 @@ void toWindow(const VertexPlan& plan, const glm::dvec4& clip, raster::Vertex& v)
 }
 
 void windowVertices(const VertexPlan& plan, ShadedVertices& sv) {
+  static_assert(offsetof(raster::Vertex, y) == offsetof(raster::Vertex, x) + sizeof(float) &&
+                offsetof(raster::Vertex, z) == offsetof(raster::Vertex, x) + 2 * sizeof(float) &&
+                offsetof(raster::Vertex, invW) == offsetof(raster::Vertex, x) + 3 * sizeof(float));
   const std::size_t n = sv.count;
   raster::Vertex* win = sv.win.data();
   if (sv.useClipDouble) {
@@ -168,15 +176,14 @@ void windowVertices(const VertexPlan& plan, ShadedVertices& sv) {
     const F4 wx = __builtin_convertvector((x * invW + 1.0) * halfW + vx, F4);
     const F4 wy = __builtin_convertvector((y * invW + 1.0) * halfH + vy, F4);
     const F4 wz = __builtin_convertvector(zScale * (z * invW) + zBias, F4);
-    const F4 iw = __builtin_convertvector(invW, F4);
-    const std::size_t m = n - i < kLanes ? n - i : kLanes;
-    for (std::size_t k = 0; k < m; ++k) {
-      raster::Vertex& v = win[i + k];
-      v.x = wx[k];
-      v.y = wy[k];
-      v.z = wz[k];
-      v.invW = iw[k];
-    }
+    const F4 lanes[4] = {wx, wy, wz, __builtin_convertvector(invW, F4)};
+    F4 xyzw[4];
+    transpose4(lanes, xyzw);
+    // win has room for whole lane groups (its lanes past n are scratch).
+#pragma GCC unroll 4
+    for (std::size_t k = 0; k < kLanes; ++k)
+      std::memcpy(reinterpret_cast<char*>(&win[i + k]) + offsetof(raster::Vertex, x), &xyzw[k],
+                  sizeof xyzw[k]);
   }
 }
 

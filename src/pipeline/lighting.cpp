@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 #include <utility>
 
 #include "pipeline/lanes.hpp"
@@ -373,30 +374,41 @@ void lightAll(const VertexPlan& plan, const VertexBatch& batch, const std::vecto
   for (int f = 0; f < count; ++f) lightFace(plan, batch, f, s, faces[f]);
 }
 
+// Four normals (past the batch's end (0, 0, 1)), one lane each.
+template <class T>
+Lanes3<T> loadNormals(const glm::vec3* p, std::size_t avail) {
+  if constexpr (std::is_same_v<T, float>) {
+    if (avail >= kLanes) {  // 48 contiguous bytes: x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3
+      const float* f = &p[0].x;
+      const V4<float> a = load4(f), b = load4(f + 4), c = load4(f + 8);
+      const V4<float> xs = __builtin_shufflevector(a, b, 0, 3, 6, 5);
+      const V4<float> ys = __builtin_shufflevector(a, b, 1, 4, 7, 6);
+      const V4<float> zs = __builtin_shufflevector(a, b, 2, 5, 4, 7);
+      return {__builtin_shufflevector(xs, c, 0, 1, 2, 5),
+              __builtin_shufflevector(ys, c, 0, 1, 2, 6),
+              __builtin_shufflevector(zs, c, 0, 1, 4, 7)};
+    }
+  }
+  Lanes3<T> v;
+  for (std::size_t k = 0; k < kLanes; ++k) {
+    const glm::vec3 q = k < avail ? p[k] : glm::vec3(0.0f, 0.0f, 1.0f);
+    v.x[k] = T(q.x);
+    v.y[k] = T(q.y);
+    v.z[k] = T(q.z);
+  }
+  return v;
+}
+
 }  // namespace
 
 template <class T>
 void transformNormals(const VertexPlan& plan, const VertexBatch& batch, SoaArrays<T, 3>& out) {
   const std::size_t n = batch.size();
   out.ensure(n);
-  if (batch.normal.size() == n) {
-    const glm::vec3* src = batch.normal.data();
-    T* const x = out[0];
-    T* const y = out[1];
-    T* const z = out[2];
-    for (std::size_t i = 0; i < n; ++i) {
-      x[i] = T(src[i].x);
-      y[i] = T(src[i].y);
-      z[i] = T(src[i].z);
-    }
-  } else {
-    for (std::size_t i = 0; i < n; ++i)
-      for (int c = 0; c < 3; ++c) out[c][i] = T(c == 2);
-  }
-  for (int c = 0; c < 3; ++c) padLanes(out[c], n, T(c == 2));
+  const glm::vec3* src = batch.normal.size() == n ? batch.normal.data() : nullptr;
   const glm::mat<3, 3, T, glm::defaultp> m(plan.normalMatrix);
   for (std::size_t i = 0; i < n; i += kLanes) {
-    const Lanes3<T> v = load3(out, i);
+    const Lanes3<T> v = src ? loadNormals<T>(src + i, n - i) : splat3(Vec3<T>(0, 0, 1));
     Lanes3<T> r;
     V4<T>* rc[3] = {&r.x, &r.y, &r.z};
 #pragma GCC unroll 3

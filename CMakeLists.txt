@@ -37,34 +37,83 @@ find_package(Threads REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
-# --- the implementation, as a static archive (unit tests link it whole) -----
-file(GLOB_RECURSE SOFTGL_IMPL_SOURCES CONFIGURE_DEPENDS
-     src/api/*.cpp src/state/*.cpp src/pipeline/*.cpp src/raster/*.cpp src/platform/*.cpp)
-add_library(softgl_impl STATIC ${SOFTGL_IMPL_SOURCES})
-target_include_directories(softgl_impl PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/include)
-target_compile_options(softgl_impl PRIVATE ${SOFTGL_WARNINGS})
-target_link_libraries(softgl_impl PUBLIC glm::glm Threads::Threads ${CMAKE_DL_LIBS})
+# --- the implementation: one static library per layer --------------------------
+# api -> state -> pipeline -> raster; platform -> state (and raster). Each layer
+# compiles against an include root of its own (build/layer_roots/<layer>) that
+# holds symbolic links to src/<layer> and to the layers below it, and nothing
+# else: an include that runs up the layers finds no file. Each layer links only
+# the layers it may call. tests/layers checks that a wrong include fails.
+set(SOFTGL_LAYER_ROOTS ${CMAKE_BINARY_DIR}/layer_roots)
+function(softgl_layer_root layer)
+  set(root ${SOFTGL_LAYER_ROOTS}/${layer})
+  file(MAKE_DIRECTORY ${root})
+  # Drop links left from an earlier configuration (file(REMOVE) on a link
+  # removes the link, never what it points to).
+  file(GLOB stale LIST_DIRECTORIES true ${root}/*)
+  if(stale)
+    file(REMOVE ${stale})
+  endif()
+  foreach(visible ${layer} ${ARGN})
+    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/src/${visible} ${root}/${visible} SYMBOLIC)
+  endforeach()
+endfunction()
+
+# softgl_layer(NAME [SEES lower layers...] [LINKS libraries...]): the static
+# library softgl_NAME of src/NAME/**.cpp. Its include root is PRIVATE, so it
+# does not leak into the layers that link it.
+function(softgl_layer layer)
+  cmake_parse_arguments(PARSE_ARGV 1 L "" "" "SEES;LINKS")
+  softgl_layer_root(${layer} ${L_SEES})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${layer}/*.cpp)
+  add_library(softgl_${layer} STATIC ${sources})
+  target_include_directories(softgl_${layer} PRIVATE ${SOFTGL_LAYER_ROOTS}/${layer}
+                                                   ${CMAKE_SOURCE_DIR}/include)
+  target_compile_options(softgl_${layer} PRIVATE ${SOFTGL_WARNINGS})
+  target_link_libraries(softgl_${layer} PUBLIC ${L_LINKS})
+endfunction()
+
 # GLX draws through Xlib (XPutImage, MIT-SHM from libXext). Both load without
 # an X server, so OSMesa programs keep working where there is no display.
 find_package(X11 REQUIRED)
 if(NOT TARGET X11::Xext)
   message(FATAL_ERROR "libXext (libxext-dev) is needed for MIT-SHM")
 endif()
-target_link_libraries(softgl_impl PUBLIC X11::X11 X11::Xext)
+softgl_layer(raster LINKS glm::glm Threads::Threads)
+softgl_layer(pipeline SEES raster LINKS softgl_raster glm::glm)
+softgl_layer(state SEES pipeline raster LINKS softgl_pipeline softgl_raster glm::glm)
+softgl_layer(api SEES state pipeline raster LINKS softgl_state glm::glm)
+softgl_layer(platform SEES state pipeline raster
+             LINKS softgl_state softgl_raster glm::glm X11::X11 X11::Xext ${CMAKE_DL_LIBS})
+set(SOFTGL_IMPL_LAYERS softgl_api softgl_platform softgl_state softgl_pipeline softgl_raster)
+
+# The whole implementation, for the unit tests and the benchmarks, which may
+# look into every layer: include root src/.
+add_library(softgl_impl INTERFACE)
+target_include_directories(softgl_impl INTERFACE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(softgl_impl INTERFACE ${SOFTGL_IMPL_LAYERS})
 
 # --- libsoftgl.so.0: the one implementation ----------------------------------
-file(WRITE ${CMAKE_BINARY_DIR}/softgl_empty.c "/* libsoftgl.so.0 is made of softgl_impl */\n")
-add_library(softgl SHARED ${CMAKE_BINARY_DIR}/softgl_empty.c)
-set_target_properties(softgl PROPERTIES VERSION 0.1.0 SOVERSION 0)
-target_link_libraries(softgl PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,softgl_impl>")
+# Every object of every layer (a whole-archive link of each layer would name
+# the lower layers twice: once whole, once as a dependency of the one above).
+set(SOFTGL_IMPL_OBJECTS)
+foreach(layer ${SOFTGL_IMPL_LAYERS})
+  list(APPEND SOFTGL_IMPL_OBJECTS $<TARGET_OBJECTS:${layer}>)
+endforeach()
+add_library(softgl SHARED ${SOFTGL_IMPL_OBJECTS})
+set_target_properties(softgl PROPERTIES VERSION 0.1.0 SOVERSION 0 LINKER_LANGUAGE CXX)
+target_link_libraries(softgl PRIVATE glm::glm Threads::Threads X11::X11 X11::Xext ${CMAKE_DL_LIBS})
 # Extension names of core commands (glActiveTextureARB, ...) at the core
 # addresses, from gl.xml's aliases: a linker script of symbol assignments.
 set(SOFTGL_GL_XML /usr/share/khronos-api/gl.xml CACHE FILEPATH "The Khronos registry's gl.xml")
 set(SOFTGL_ALIASES ${CMAKE_BINARY_DIR}/gl_aliases.ld)
+set(SOFTGL_IMPL_ARCHIVES)
+foreach(layer ${SOFTGL_IMPL_LAYERS})
+  list(APPEND SOFTGL_IMPL_ARCHIVES $<TARGET_FILE:${layer}>)
+endforeach()
 add_custom_command(OUTPUT ${SOFTGL_ALIASES}
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/gen_gl_aliases.py
-          $<TARGET_FILE:softgl_impl> ${SOFTGL_GL_XML} ${SOFTGL_ALIASES}
-  DEPENDS softgl_impl ${CMAKE_SOURCE_DIR}/tools/gen_gl_aliases.py
+          ${SOFTGL_GL_XML} ${SOFTGL_ALIASES} ${SOFTGL_IMPL_ARCHIVES}
+  DEPENDS ${SOFTGL_IMPL_LAYERS} ${CMAKE_SOURCE_DIR}/tools/gen_gl_aliases.py
   COMMENT "Extension aliases of the GL commands")
 add_custom_target(softgl_aliases DEPENDS ${SOFTGL_ALIASES})
 add_dependencies(softgl softgl_aliases)
@@ -96,16 +145,14 @@ softgl_filter(OpenGL 0 gl)
 softgl_filter(GLX 0 glX)
 
 # --- libGLU.so.1: GLU on top of the public GL API ------------------------------
-file(GLOB SOFTGL_GLU_SOURCES CONFIGURE_DEPENDS src/glu/*.cpp)
-if(SOFTGL_GLU_SOURCES)
-  add_library(GLU SHARED ${SOFTGL_GLU_SOURCES})
-  set_target_properties(GLU PROPERTIES SOVERSION 1 BUILD_RPATH "$ORIGIN" INSTALL_RPATH "$ORIGIN")
-  target_include_directories(GLU PRIVATE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src)
-  target_compile_options(GLU PRIVATE ${SOFTGL_WARNINGS})
-  target_link_libraries(GLU PRIVATE GL glm::glm)
-  target_link_options(GLU PRIVATE
-    -Wl,--version-script=${CMAKE_SOURCE_DIR}/cmake/softgl_exports.map -Wl,--no-undefined)
-endif()
+# softgl_glu sees src/glu and the public headers only: none of the layers above.
+softgl_layer(glu LINKS glm::glm)
+add_library(GLU SHARED $<TARGET_OBJECTS:softgl_glu>)
+set_target_properties(GLU PROPERTIES SOVERSION 1 BUILD_RPATH "$ORIGIN" INSTALL_RPATH "$ORIGIN"
+  LINKER_LANGUAGE CXX)
+target_link_libraries(GLU PRIVATE GL)
+target_link_options(GLU PRIVATE
+  -Wl,--version-script=${CMAKE_SOURCE_DIR}/cmake/softgl_exports.map -Wl,--no-undefined)
 
 if(SOFTGL_BUILD_DEMOS)
   add_subdirectory(demos)

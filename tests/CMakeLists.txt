@@ -11,6 +11,7 @@ target_link_libraries(softgl_unit_tests PRIVATE
 set_target_properties(softgl_unit_tests PROPERTIES ENABLE_EXPORTS ON)
 gtest_discover_tests(softgl_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+add_subdirectory(layers)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/conformance/CMakeLists.txt)
   add_subdirectory(conformance)
 endif()

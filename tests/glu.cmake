@@ -10,7 +10,7 @@ file(GLOB SOFTGL_GLU_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/glu/
 list(FILTER SOFTGL_GLU_CORE_SOURCES EXCLUDE REGEX "_api\\.cpp$")
 
 add_library(softgl_glu_core STATIC ${SOFTGL_GLU_CORE_SOURCES})
-target_include_directories(softgl_glu_core PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(softgl_glu_core PUBLIC ${CMAKE_SOURCE_DIR}/include ${SOFTGL_LAYER_ROOTS}/glu)
 target_compile_options(softgl_glu_core PRIVATE ${SOFTGL_WARNINGS})
 target_link_libraries(softgl_glu_core PUBLIC glm::glm)
 
@@ -44,7 +44,7 @@ if(SOFTGL_MESA_OSMESA_FOR_TESTS)
   add_library(softgl_glu_on_mesa SHARED ${SOFTGL_GLU_ALL_SOURCES})
   set_target_properties(softgl_glu_on_mesa PROPERTIES OUTPUT_NAME GLU SOVERSION 1
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/glu-on-mesa)
-  target_include_directories(softgl_glu_on_mesa PRIVATE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src)
+  target_include_directories(softgl_glu_on_mesa PRIVATE ${CMAKE_SOURCE_DIR}/include ${SOFTGL_LAYER_ROOTS}/glu)
   target_compile_options(softgl_glu_on_mesa PRIVATE ${SOFTGL_WARNINGS})
   target_link_libraries(softgl_glu_on_mesa PRIVATE ${SOFTGL_MESA_OSMESA_FOR_TESTS} glm::glm)
   target_link_options(softgl_glu_on_mesa PRIVATE
@@ -61,7 +61,7 @@ if(SOFTGL_SYSTEM_GLU AND TARGET GLU)
   add_executable(softgl_glu_match_tests ${CMAKE_CURRENT_SOURCE_DIR}/glu_match/fake_gl.cpp
                                         ${CMAKE_CURRENT_SOURCE_DIR}/glu_match/libglu_match_test.cpp
                                         ${CMAKE_SOURCE_DIR}/src/glu/image_store.cpp)
-  target_include_directories(softgl_glu_match_tests PRIVATE ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src)
+  target_include_directories(softgl_glu_match_tests PRIVATE ${CMAKE_SOURCE_DIR}/include ${SOFTGL_LAYER_ROOTS}/glu)
   target_compile_options(softgl_glu_match_tests PRIVATE ${SOFTGL_WARNINGS})
   target_compile_definitions(softgl_glu_match_tests PRIVATE
     SOFTGL_OUR_GLU="$<TARGET_FILE:GLU>" SOFTGL_SYSTEM_GLU="${SOFTGL_SYSTEM_GLU}")

@@ -3,12 +3,12 @@
 
 gl.xml marks a command as an <alias> of another when the two are the same
 function under two names (glActiveTextureARB is glActiveTexture). For every
-such alias whose target the implementation archive defines and which it does
+such alias whose target the implementation archives define and which it does
 not define itself, the script assigns `alias = target;`, so libsoftgl.so.0
 exports the extension name at the core entry point: no forwarding code, and
 glXGetProcAddress/OSMesaGetProcAddress find it like any other export.
 
-Usage: gen_gl_aliases.py libsoftgl_impl.a gl.xml out.ld
+Usage: gen_gl_aliases.py gl.xml out.ld archive.a...
 """
 import subprocess
 import sys
@@ -17,16 +17,16 @@ import xml.etree.ElementTree as ET
 from check_extensions import required_commands
 
 
-def defined_functions(archive):
-    out = subprocess.run(["nm", "--defined-only", "-g", archive], check=True,
+def defined_functions(archives):
+    out = subprocess.run(["nm", "--defined-only", "-g", *archives], check=True,
                          capture_output=True, text=True).stdout
     return {f[2] for f in (line.split() for line in out.splitlines())
             if len(f) == 3 and f[1] == "T"}
 
 
 def main():
-    archive, gl_xml, out = sys.argv[1:4]
-    defined = defined_functions(archive)
+    gl_xml, out = sys.argv[1:3]
+    defined = defined_functions(sys.argv[3:])
     root = ET.parse(gl_xml).getroot()
     desktop = set().union(*required_commands(root).values())
     pairs = []

@@ -1,7 +1,7 @@
 // Vertex array entry points (GL 1.5 §2.8). Client state is never compiled;
 // the draws are compiled with their array contents read at compile time.
 #include "api/dispatch.hpp"
-#include "state/vertex_arrays.hpp"
+#include "state/vertex/arrays.hpp"
 
 using namespace softgl;
 

@@ -1,8 +1,8 @@
 // glPushAttrib / glPopAttrib (compiled into display lists) and
 // glPushClientAttrib / glPopClientAttrib (client state: never compiled).
 #include "api/dispatch.hpp"
-#include "state/attrib_stack.hpp"
-#include "state/client_attrib_stack.hpp"
+#include "state/attrib/server_stack.hpp"
+#include "state/attrib/client_stack.hpp"
 
 using namespace softgl;
 

@@ -3,7 +3,7 @@
 // compiled into display lists (§5.4).
 #define GL_GLEXT_PROTOTYPES 1
 #include "api/dispatch.hpp"
-#include "state/buffer_objects.hpp"
+#include "state/vertex/buffer_objects.hpp"
 
 using namespace softgl;
 

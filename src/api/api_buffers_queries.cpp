@@ -3,7 +3,7 @@
 // display lists; the others run at once.
 #define GL_GLEXT_PROTOTYPES 1
 #include "api/dispatch.hpp"
-#include "state/occlusion_queries.hpp"
+#include "state/fragment/occlusion_queries.hpp"
 
 using namespace softgl;
 

@@ -1,6 +1,6 @@
-// glEnable / glDisable (the table is in state/enables.cpp).
+// glEnable / glDisable (the table is in state/core/enables.cpp).
 #include "api/dispatch.hpp"
-#include "state/enables.hpp"
+#include "state/core/enables.hpp"
 
 using namespace softgl;
 

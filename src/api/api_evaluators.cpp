@@ -1,7 +1,7 @@
 // Evaluators (GL 1.5 §5.1). All are compiled into display lists; glMap*
 // copies its control points first, as a list must hold their values.
 #include "api/dispatch.hpp"
-#include "state/evaluators.hpp"
+#include "state/lists/evaluators.hpp"
 
 using namespace softgl;
 

@@ -1,6 +1,6 @@
 // Per-fragment and framebuffer entry points (GL 1.5 §4.1-4.2).
 #include "api/dispatch.hpp"
-#include "state/fragment_state.hpp"
+#include "state/fragment/framebuffer_control.hpp"
 
 using namespace softgl;
 

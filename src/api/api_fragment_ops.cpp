@@ -2,7 +2,7 @@
 // points (GL 1.5 §3.3.1, §3.10, §4.1). All are display-listable.
 #include "api/dispatch.hpp"
 #include "api/param_copy.hpp"
-#include "state/fragment_ops.hpp"
+#include "state/fragment/operations.hpp"
 
 using namespace softgl;
 

@@ -1,7 +1,7 @@
 // Lighting entry points (GL 1.5 §2.14).
 #include "api/dispatch.hpp"
 #include "api/param_copy.hpp"
-#include "state/lighting.hpp"
+#include "state/transform/lighting.hpp"
 
 using namespace softgl;
 

@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "api/dispatch.hpp"
-#include "state/display_lists.hpp"
+#include "state/lists/display_lists.hpp"
 
 using namespace softgl;
 

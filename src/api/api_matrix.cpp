@@ -3,9 +3,9 @@
 #include <algorithm>
 
 #include "api/dispatch.hpp"
-#include "state/clip_planes.hpp"
-#include "state/matrices.hpp"
-#include "state/viewport.hpp"
+#include "state/transform/clip_planes.hpp"
+#include "state/transform/matrices.hpp"
+#include "state/transform/viewport.hpp"
 
 using namespace softgl;
 

@@ -1,7 +1,7 @@
 // glHint, glFlush, glFinish. Flush and Finish are never compiled into display
 // lists (GL 1.5 §5.4).
 #include "api/dispatch.hpp"
-#include "state/misc_state.hpp"
+#include "state/core/hint_flush_finish.hpp"
 
 using namespace softgl;
 

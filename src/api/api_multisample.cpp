@@ -4,8 +4,8 @@
 // advertised).
 #define GL_GLEXT_PROTOTYPES 1
 #include "api/dispatch.hpp"
-#include "state/compressed_textures.hpp"
-#include "state/multisample.hpp"
+#include "state/texture/compressed.hpp"
+#include "state/fragment/multisample.hpp"
 
 using namespace softgl;
 

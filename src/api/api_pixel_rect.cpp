@@ -2,8 +2,8 @@
 // §4.3.3; glWindowPos is GL 1.4). glDrawPixels and glBitmap copy their image
 // when compiled into a display list.
 #include "api/dispatch.hpp"
-#include "state/draw_pixels.hpp"
-#include "state/raster_pos.hpp"
+#include "state/pixels/rectangles.hpp"
+#include "state/pixels/raster_pos.hpp"
 
 using namespace softgl;
 

@@ -2,7 +2,7 @@
 // §6.1.3). glPixelMap copies its values when compiled; glGetPixelMap is a
 // query.
 #include "api/dispatch.hpp"
-#include "state/pixel_transfer.hpp"
+#include "state/pixels/transfer.hpp"
 
 using namespace softgl;
 

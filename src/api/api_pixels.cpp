@@ -1,8 +1,8 @@
 // Pixel-store and pixel-readback entry points (GL 1.5 §3.6.1, §4.3.2); both
 // execute immediately, never compiled.
 #include "api/dispatch.hpp"
-#include "state/pixel_store.hpp"
-#include "state/read_pixels.hpp"
+#include "state/pixels/store.hpp"
+#include "state/pixels/read.hpp"
 
 using namespace softgl;
 

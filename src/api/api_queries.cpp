@@ -1,6 +1,6 @@
 // State query entry points (GL 1.5 §6). Queries are never compiled.
 #include "api/dispatch.hpp"
-#include "state/queries.hpp"
+#include "state/queries/commands.hpp"
 
 using namespace softgl;
 

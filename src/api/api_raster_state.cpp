@@ -1,6 +1,6 @@
 // Rasterization state entry points (GL 1.5 §3.3-3.5).
 #include "api/dispatch.hpp"
-#include "state/raster_state.hpp"
+#include "state/rasterization/points_lines_polygons.hpp"
 
 using namespace softgl;
 

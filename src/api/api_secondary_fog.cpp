@@ -2,8 +2,8 @@
 // attributes, legal between Begin and End and compiled into display lists.
 
 #include "api/dispatch.hpp"
-#include "state/int_conversion.hpp"
-#include "state/vertex_input.hpp"
+#include "state/core/int_conversion.hpp"
+#include "state/vertex/immediate_input.hpp"
 
 using namespace softgl;
 

@@ -1,7 +1,7 @@
 // Selection and feedback (GL 1.5 §5.2, §5.3). glRenderMode and the buffer
 // commands are never compiled; the name stack and glPassThrough are.
 #include "api/dispatch.hpp"
-#include "state/render_mode.hpp"
+#include "state/select_feedback/render_mode.hpp"
 
 using namespace softgl;
 

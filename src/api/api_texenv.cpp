@@ -1,7 +1,7 @@
 // Texture environment and coordinate generation entry points (GL 1.5 §2.11.4, §3.13).
 #include "api/dispatch.hpp"
 #include "api/param_copy.hpp"
-#include "state/texture_env.hpp"
+#include "state/texture/env.hpp"
 
 using namespace softgl;
 

@@ -5,7 +5,7 @@
 
 #include "api/dispatch.hpp"
 #include "api/param_copy.hpp"
-#include "state/texture.hpp"
+#include "state/texture/commands.hpp"
 
 using namespace softgl;
 

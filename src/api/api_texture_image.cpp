@@ -4,7 +4,7 @@
 #include <GL/glext.h>
 
 #include "api/dispatch.hpp"
-#include "state/texture.hpp"
+#include "state/texture/commands.hpp"
 
 using namespace softgl;
 

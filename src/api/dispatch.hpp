@@ -12,7 +12,7 @@
 #include <type_traits>
 #include <utility>
 
-#include "state/context.hpp"
+#include "state/core/context.hpp"
 
 namespace softgl::api {
 

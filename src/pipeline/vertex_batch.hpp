@@ -52,7 +52,7 @@ struct VertexBatch {
   // glBegin/glEnd or an evaluator mesh drawn in bounded batches).
   BatchContinuation continuation;
   // A glBegin/glEnd is drawn and restarted every `flushVertices` vertices
-  // (state/vertex_input.cpp); kept by clear(), so that tests can lower it.
+  // (state/vertex/immediate_input.cpp); kept by clear(), so that tests can lower it.
   uint32_t flushVertices = kBatchFlushVertices;
 
   std::size_t size() const { return position.size(); }

@@ -2,7 +2,7 @@
 // glXMakeContextCurrent, glXGetCurrent*, and what presents a drawable:
 // glXSwapBuffers, glFlush/glFinish on single-buffered drawables, glXWaitGL.
 #include "platform/glx_objects.hpp"
-#include "state/validate.hpp"
+#include "state/core/validate.hpp"
 
 namespace softgl::platform::glx {
 namespace {

@@ -16,8 +16,8 @@
 // that would rename identifiers in them.
 #include "platform/osmesa_context.hpp"
 #include "raster/framebuffer.hpp"
-#include "state/attrib_stack.hpp"
-#include "state/context.hpp"
+#include "state/attrib/server_stack.hpp"
+#include "state/core/context.hpp"
 // clang-format off
 #include <GL/glx.h>
 #include <X11/Xproto.h>

@@ -8,7 +8,7 @@
 
 #include "GL/osmesa.h"
 #include "raster/framebuffer.hpp"
-#include "state/context.hpp"
+#include "state/core/context.hpp"
 
 struct osmesa_context {
   osmesa_context(GLenum fmt, const softgl::state::ContextConfig& config)

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "../../bench/scenes.hpp"
-#include "state/context.hpp"
+#include "state/core/context.hpp"
 
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 #define SOFTGL_ALLOC_COUNTING 0

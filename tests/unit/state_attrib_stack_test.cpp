@@ -1,15 +1,15 @@
 // glPushAttrib / glPopAttrib: each bit restores its own groups and no others.
 #include <gtest/gtest.h>
 
-#include "state/attrib_stack.hpp"
-#include "state/client_attrib_stack.hpp"
-#include "state/enables.hpp"
-#include "state/fragment_state.hpp"
-#include "state/lighting.hpp"
-#include "state/matrices.hpp"
-#include "state/raster_state.hpp"
-#include "state/vertex_input.hpp"
-#include "state/viewport.hpp"
+#include "state/attrib/server_stack.hpp"
+#include "state/attrib/client_stack.hpp"
+#include "state/core/enables.hpp"
+#include "state/fragment/framebuffer_control.hpp"
+#include "state/transform/lighting.hpp"
+#include "state/transform/matrices.hpp"
+#include "state/rasterization/points_lines_polygons.hpp"
+#include "state/vertex/immediate_input.hpp"
+#include "state/transform/viewport.hpp"
 
 namespace softgl::state {
 namespace {

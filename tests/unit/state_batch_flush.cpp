@@ -1,4 +1,4 @@
-// Bounded immediate-mode batches (state/vertex_input.cpp): a glBegin/glEnd
+// Bounded immediate-mode batches (state/vertex/immediate_input.cpp): a glBegin/glEnd
 // drawn in pieces of a few vertices gives the same image, feedback buffer and
 // selection hits as the same vertices drawn as one batch, for every primitive
 // type, under state that depends on what a piece carries over: flat shading's

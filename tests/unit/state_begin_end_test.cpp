@@ -1,8 +1,8 @@
 // glBegin/glEnd and the current attributes.
 #include <gtest/gtest.h>
 
-#include "state/lighting.hpp"
-#include "state/vertex_input.hpp"
+#include "state/transform/lighting.hpp"
+#include "state/vertex/immediate_input.hpp"
 
 namespace softgl::state {
 namespace {

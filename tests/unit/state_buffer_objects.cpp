@@ -6,7 +6,7 @@
 #include <limits>
 #include <vector>
 
-#include "state/buffer_objects.hpp"
+#include "state/vertex/buffer_objects.hpp"
 #include "state_queries_support.hpp"
 
 namespace softgl::state {

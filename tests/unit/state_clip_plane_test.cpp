@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "state/clip_planes.hpp"
-#include "state/matrices.hpp"
-#include "state/vertex_input.hpp"
+#include "state/transform/clip_planes.hpp"
+#include "state/transform/matrices.hpp"
+#include "state/vertex/immediate_input.hpp"
 
 namespace softgl::state {
 namespace {

@@ -6,7 +6,7 @@
 #include <GL/gl.h>
 #include <gtest/gtest.h>
 
-#include "state/context.hpp"
+#include "state/core/context.hpp"
 
 namespace softgl::state {
 namespace {

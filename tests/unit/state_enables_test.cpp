@@ -2,8 +2,8 @@
 // its dirty bit, and unknown capabilities leave everything unchanged.
 #include <gtest/gtest.h>
 
-#include "state/enables.hpp"
-#include "state/vertex_input.hpp"
+#include "state/core/enables.hpp"
+#include "state/vertex/immediate_input.hpp"
 
 namespace softgl::state {
 namespace {

@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include "state/enables.hpp"
-#include "state/evaluators.hpp"
-#include "state/render_mode.hpp"
-#include "state/vertex_input.hpp"
+#include "state/core/enables.hpp"
+#include "state/lists/evaluators.hpp"
+#include "state/select_feedback/render_mode.hpp"
+#include "state/vertex/immediate_input.hpp"
 
 namespace softgl::state {
 namespace {

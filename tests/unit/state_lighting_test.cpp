@@ -2,9 +2,9 @@
 // errors and the state errors leave.
 #include <gtest/gtest.h>
 
-#include "state/lighting.hpp"
-#include "state/matrices.hpp"
-#include "state/vertex_input.hpp"
+#include "state/transform/lighting.hpp"
+#include "state/transform/matrices.hpp"
+#include "state/vertex/immediate_input.hpp"
 
 namespace softgl::state {
 namespace {

@@ -5,7 +5,7 @@
 #include <cstring>
 #include <vector>
 
-#include "state/display_lists.hpp"
+#include "state/lists/display_lists.hpp"
 #include "state_queries_support.hpp"
 
 namespace softgl::state {

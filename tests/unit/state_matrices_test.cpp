@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include "state/matrices.hpp"
-#include "state/vertex_input.hpp"
-#include "state/viewport.hpp"
+#include "state/transform/matrices.hpp"
+#include "state/vertex/immediate_input.hpp"
+#include "state/transform/viewport.hpp"
 
 namespace softgl::state {
 namespace {

@@ -2,10 +2,10 @@
 // polygon stipple unpacking, draw/read buffers, hints.
 #include <gtest/gtest.h>
 
-#include "state/fragment_state.hpp"
-#include "state/misc_state.hpp"
-#include "state/raster_state.hpp"
-#include "state/vertex_input.hpp"
+#include "state/fragment/framebuffer_control.hpp"
+#include "state/core/hint_flush_finish.hpp"
+#include "state/rasterization/points_lines_polygons.hpp"
+#include "state/vertex/immediate_input.hpp"
 
 namespace softgl::state {
 namespace {

@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "pipeline/feedback_sink.hpp"
-#include "state/feedback.hpp"
-#include "state/render_mode.hpp"
-#include "state/vertex_input.hpp"
+#include "state/select_feedback/pixel_rects.hpp"
+#include "state/select_feedback/render_mode.hpp"
+#include "state/vertex/immediate_input.hpp"
 
 namespace softgl::state {
 namespace {

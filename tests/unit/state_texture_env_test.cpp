@@ -2,7 +2,7 @@
 // conversions, errors, the active unit, glPushAttrib and display lists.
 #include <cmath>
 
-#include "state/vertex_input.hpp"
+#include "state/vertex/immediate_input.hpp"
 #include "state_queries_support.hpp"
 
 namespace softgl::state {

@@ -4,13 +4,13 @@
 
 #include <gtest/gtest.h>
 
-#include "state/clip_planes.hpp"
-#include "state/enables.hpp"
-#include "state/fragment_state.hpp"
-#include "state/lighting.hpp"
-#include "state/matrices.hpp"
-#include "state/raster_state.hpp"
-#include "state/validate.hpp"
+#include "state/transform/clip_planes.hpp"
+#include "state/core/enables.hpp"
+#include "state/fragment/framebuffer_control.hpp"
+#include "state/transform/lighting.hpp"
+#include "state/transform/matrices.hpp"
+#include "state/rasterization/points_lines_polygons.hpp"
+#include "state/core/validate.hpp"
 
 namespace softgl::state {
 namespace {

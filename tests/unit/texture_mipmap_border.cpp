@@ -8,7 +8,7 @@
 
 #include <GL/glext.h>
 
-#include "state/texture.hpp"
+#include "state/texture/commands.hpp"
 
 namespace softgl::state {
 namespace {

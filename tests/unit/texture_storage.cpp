@@ -4,8 +4,8 @@
 
 #include <GL/glext.h>
 
-#include "state/texture.hpp"
-#include "state/texture_formats.hpp"
+#include "state/texture/commands.hpp"
+#include "state/texture/internal_formats.hpp"
 
 namespace softgl::state {
 namespace {

@@ -6,13 +6,15 @@
 // - listed<F>(args...): a command that display lists record (GL 1.5 §5.4).
 //   While a list is compiled it is appended as a closure over copies of the
 //   arguments (the caller turns pointer arguments into values first), and
-//   executed as well under GL_COMPILE_AND_EXECUTE.
+//   executed as well under GL_COMPILE_AND_EXECUTE. glBegin, glEnd and what may come
+//   between them also go to the list's run recorder (state/lists/list_compile.hpp).
 // - immediate<F>(args...): a command that is never compiled (queries,
 //   client state, list management); it runs at once and may return a value.
 #include <type_traits>
 #include <utility>
 
 #include "state/core/context.hpp"
+#include "state/lists/list_compile.hpp"
 
 namespace softgl::api {
 
@@ -22,6 +24,7 @@ namespace softgl::api {
 template <auto F, typename... Args>
 [[gnu::noinline, gnu::cold]] bool compileCommand(state::Context& ctx, Args... args) {
   ctx.lists.pending.commands.emplace_back([=](state::Context& c) { F(c, args...); });
+  state::noteRecorded<F>(ctx.lists, args...);
   return ctx.lists.compileMode == GL_COMPILE_AND_EXECUTE;
 }
 

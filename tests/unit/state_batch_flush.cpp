@@ -6,31 +6,27 @@
 // lighting with glMaterial inside the batch, polygon offset, culling.
 #include <array>
 #include <cstdint>
-#include <ostream>
 #include <vector>
 
+#include "draw_outputs_support.hpp"
 #include "state_queries_support.hpp"
 
 namespace softgl {
 namespace {
 
+using drawtest::DrawOutputs;
+using drawtest::kModes;
+using drawtest::kUnsplit;
 using state::apitest::error;
 using state::apitest::TestContext;
 
 constexpr int kSize = 64;
-constexpr uint32_t kUnsplit = 1u << 30;
-
-const GLenum kModes[] = {GL_POINTS,     GL_LINES,          GL_LINE_STRIP,   GL_LINE_LOOP,
-                         GL_TRIANGLES,  GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS,
-                         GL_QUAD_STRIP, GL_POLYGON};
 
 // The state each configuration sets before the batch.
 enum class Setup { FlatStippledLines, LitTwoSidedOffset, CulledColorMaterial };
 
 void applySetup(Setup s) {
-  glEnable(GL_DEPTH_TEST);
-  glClearColor(0.1f, 0.2f, 0.3f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  drawtest::clearWithDepthTest();
   switch (s) {
     case Setup::FlatStippledLines:
       glShadeModel(GL_FLAT);
@@ -88,78 +84,45 @@ void drawBatch(GLenum mode, int count, uint32_t seed) {
   glEnd();
 }
 
-struct Output {
-  std::vector<uint8_t> image;
-  std::vector<GLfloat> feedback;
-  std::vector<GLuint> select;
-  GLint feedbackCount = 0, hits = 0;
-};
-
 // Draws the batch three times (render, feedback, select) in a fresh context
 // with batches flushed every `flushVertices` vertices.
-Output run(GLenum mode, Setup setup, int count, uint32_t flushVertices) {
+DrawOutputs run(GLenum mode, Setup setup, int count, uint32_t flushVertices) {
   TestContext t(kSize, kSize);
   t.ctx.batch.flushVertices = flushVertices;
-  Output out;
+  DrawOutputs out;
   applySetup(setup);
   drawBatch(mode, count, 12345u + mode);
   out.image = t.pixels;
-
-  out.feedback.assign(1 << 16, -1.0f);
-  glFeedbackBuffer(static_cast<GLsizei>(out.feedback.size()), GL_4D_COLOR_TEXTURE,
-                   out.feedback.data());
-  glRenderMode(GL_FEEDBACK);
-  drawBatch(mode, count, 12345u + mode);
-  out.feedbackCount = glRenderMode(GL_RENDER);
-
-  out.select.assign(256, 0xDEADBEEFu);
-  glSelectBuffer(static_cast<GLsizei>(out.select.size()), out.select.data());
-  glRenderMode(GL_SELECT);
-  glInitNames();
-  glPushName(1);
-  drawBatch(mode, count, 12345u + mode);
-  glLoadName(2);
-  drawBatch(mode, count / 2, 777u + mode);
-  out.hits = glRenderMode(GL_RENDER);
+  drawtest::captureFeedback(out, [&] { drawBatch(mode, count, 12345u + mode); });
+  drawtest::captureSelect(out, [&] {
+    glPushName(1);
+    drawBatch(mode, count, 12345u + mode);
+    glLoadName(2);
+    drawBatch(mode, count / 2, 777u + mode);
+  });
   EXPECT_EQ(error(), GLenum(GL_NO_ERROR));
   return out;
 }
 
-struct FlushCase {
-  GLenum mode;
-  Setup setup;
-};
-
-void PrintTo(const FlushCase& c, std::ostream* os) {
-  *os << "mode " << c.mode << ", setup " << static_cast<int>(c.setup);
-}
+using FlushCase = drawtest::ModeCase<Setup>;
 
 class StateBatchFlush : public ::testing::TestWithParam<FlushCase> {};
 
 TEST_P(StateBatchFlush, PiecesEqualOneBatch) {
   const FlushCase c = GetParam();
   for (int count : {0, 1, 2, 3, 4, 5, 60, 61, 62, 63}) {
-    const Output whole = run(c.mode, c.setup, count, kUnsplit);
+    const DrawOutputs whole = run(c.mode, c.setup, count, kUnsplit);
     for (uint32_t flush : {1u, 4u, 5u, 6u, 7u, 9u, 16u}) {
       SCOPED_TRACE(testing::Message() << count << " vertices, flushed every " << flush);
-      const Output pieces = run(c.mode, c.setup, count, flush);
-      EXPECT_EQ(pieces.image, whole.image);
-      ASSERT_EQ(pieces.feedbackCount, whole.feedbackCount);
-      EXPECT_EQ(pieces.feedback, whole.feedback);
-      ASSERT_EQ(pieces.hits, whole.hits);
-      EXPECT_EQ(pieces.select, whole.select);
+      drawtest::expectSameOutputs(run(c.mode, c.setup, count, flush), whole);
     }
   }
 }
 
-std::vector<FlushCase> allCases() {
-  std::vector<FlushCase> v;
-  for (Setup s : {Setup::FlatStippledLines, Setup::LitTwoSidedOffset, Setup::CulledColorMaterial})
-    for (GLenum m : kModes) v.push_back({m, s});
-  return v;
-}
-
-INSTANTIATE_TEST_SUITE_P(AllModes, StateBatchFlush, ::testing::ValuesIn(allCases()));
+INSTANTIATE_TEST_SUITE_P(AllModes, StateBatchFlush,
+                         ::testing::ValuesIn(drawtest::everyModeUnder(
+                             {Setup::FlatStippledLines, Setup::LitTwoSidedOffset,
+                              Setup::CulledColorMaterial})));
 
 // The pieces really are bounded: a batch never holds more than the flush
 // count plus a primitive's worth, except GL_POLYGON, which stays whole.

@@ -6,6 +6,8 @@
 #include <cstring>
 
 #include "state/core/gl_checks.hpp"
+#include "state/lists/list_compile.hpp"
+#include "state/vertex/immediate_input.hpp"
 
 namespace softgl::state {
 
@@ -26,7 +28,8 @@ void newList(Context& ctx, GLuint list, GLenum mode) {
   ctx.lists.compiling = true;
   ctx.lists.compileMode = mode;
   ctx.lists.compilingName = list;
-  ctx.lists.pending.commands.clear();
+  ctx.lists.pending = DisplayList{};
+  resetRecorder(ctx.lists);
 }
 
 void endList(Context& ctx) {
@@ -38,6 +41,7 @@ void endList(Context& ctx) {
   // The new list replaces the old one only now (§5.4: a list being compiled
   // does not exist until EndList), even if glDeleteLists removed the name
   // meanwhile.
+  resetRecorder(ctx.lists);  // a glBegin without its glEnd in this list stays closures
   auto list = std::make_shared<const DisplayList>(std::move(ctx.lists.pending));
   {
     ListTable& table = *ctx.lists.table;
@@ -63,7 +67,18 @@ void callList(Context& ctx, GLuint list) {
   // Held, the list outlives its execution whatever another context does.
   const DisplayList& dl = *held;
   ++ctx.lists.callDepth;
-  for (const ListCommand& cmd : dl.commands) cmd(ctx);
+  auto run = dl.runs.begin();
+  const auto runsEnd = ctx.lists.replayRuns ? dl.runs.end() : dl.runs.begin();
+  for (std::size_t i = 0; i < dl.commands.size();) {
+    if (run != runsEnd && run->firstCommand == i) {
+      const CompiledRun& r = *run++;
+      if (replayRun(ctx, r)) {
+        i = r.endCommand;
+        continue;
+      }
+    }
+    dl.commands[i++](ctx);
+  }
   --ctx.lists.callDepth;
 }
 

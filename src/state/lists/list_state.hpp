@@ -9,14 +9,18 @@
 #include <vector>
 
 #include "state/core/gl_types.hpp"
+#include "state/lists/compiled_run.hpp"
 
 namespace softgl::state {
 
 class Context;
 using ListCommand = std::function<void(Context&)>;
 
+// `runs` (in command order) stand for the glBegin/glEnd runs among `commands` that were
+// recorded whole; glCallList replays them instead of their closures.
 struct DisplayList {
   std::vector<ListCommand> commands;
+  std::vector<CompiledRun> runs;
 };
 
 // Defined lists, shared between contexts created with a share context
@@ -37,6 +41,9 @@ struct ListState {
   DisplayList pending;  // list under construction; replaces the old one at glEndList
   GLuint base = 0;      // glListBase
   int callDepth = 0;    // nesting of glCallList, limited to kMaxListNesting
+  RunRecorder recorder;  // the glBegin/glEnd being compiled into `pending.runs`
+  // false: glCallList runs every closure, compiled runs too (tests compare the two paths).
+  bool replayRuns = true;
 };
 
 }  // namespace softgl::state

@@ -1,9 +1,11 @@
 #include "state/vertex/immediate_input.hpp"
 
+#include <algorithm>
 #include <array>
 #include <bit>
 
 #include "state/core/gl_checks.hpp"
+#include "state/lists/compiled_run.hpp"
 #include "state/transform/lighting.hpp"
 #include "state/select_feedback/render_mode.hpp"
 
@@ -166,6 +168,99 @@ void rect(Context& ctx, float x1, float y1, float x2, float y2) {
   vertex(ctx, x2, y2, 0, 1);
   vertex(ctx, x1, y2, 0, 1);
   end(ctx);
+}
+
+// ---- compiled display-list runs ----
+
+namespace {
+
+// Appends vertices [from, from + count) of one attribute: the run's own values, and `now`
+// (the value current) for the vertices before the run first set it.
+template <class Stored, class Current>
+void appendAttribute(std::vector<Stored>& dst, const RunAttribute<Stored, Current>& a,
+                     const Stored& now, uint32_t from, uint32_t count) {
+  const uint32_t to = from + count;
+  const uint32_t own = a.set ? std::clamp(a.first, from, to) : to;
+  dst.insert(dst.end(), own - from, now);
+  if (own < to)
+    dst.insert(dst.end(), a.values.begin() + (own - a.first), a.values.begin() + (to - a.first));
+}
+
+// What glVertex appends, for vertices [from, from + count) of the run.
+void appendRun(Context& ctx, const CompiledRun& run, uint32_t from, uint32_t count) {
+  pipeline::VertexBatch& b = ctx.batch;
+  const CurrentState& cur = ctx.current;
+  b.position.insert(b.position.end(), run.position.begin() + from,
+                    run.position.begin() + from + count);
+  appendAttribute(b.color, run.color, cur.color, from, count);
+  appendAttribute(b.normal, run.normal, cur.normal, from, count);
+  appendAttribute(b.secondaryColor, run.secondaryColor, glm::vec3(cur.secondaryColor), from,
+                  count);
+  appendAttribute(b.fogCoord, run.fogCoord, cur.fogCoord, from, count);
+  for (unsigned m = b.texcoordUnits; m != 0; m &= m - 1) {
+    const auto u = static_cast<size_t>(std::countr_zero(m));
+    appendAttribute(b.texcoord[u], run.texcoord[u], cur.texcoord[u], from, count);
+  }
+  const uint8_t edge = cur.edgeFlag ? 1 : 0;
+  appendAttribute(b.edgeFlag, run.edgeFlag, edge, from, count);
+}
+
+// The run's value of `a` at vertex k (in the batch's form), or with k == run.size() the value
+// the run leaves current; false where the run has not set `a` by then.
+template <class Stored, class Current>
+bool valueAt(const RunAttribute<Stored, Current>& a, const CompiledRun& run, uint32_t k,
+             Stored& out) {
+  if (!a.set || (k < run.size() && k < a.first)) return false;
+  out = k == run.size() ? static_cast<Stored>(a.last) : a.values[k - a.first];
+  return true;
+}
+
+// Sets the current attributes to what the run's closures leave at vertex k (after its
+// glVertex), or with k == run.size() at glEnd; through the functions the closures call, so
+// that colour material follows the colour.
+void setCurrentAt(Context& ctx, const CompiledRun& run, uint32_t k) {
+  glm::vec4 v4;
+  glm::vec3 v3;
+  float f;
+  uint8_t e;
+  if (valueAt(run.color, run, k, v4)) color(ctx, v4.r, v4.g, v4.b, v4.a);
+  if (valueAt(run.normal, run, k, v3)) normal(ctx, v3.x, v3.y, v3.z);
+  if (valueAt(run.secondaryColor, run, k, v3)) secondaryColor(ctx, v3.r, v3.g, v3.b);
+  if (valueAt(run.fogCoord, run, k, f)) fogCoord(ctx, f);
+  for (int u = 0; u < kMaxTextureUnits; ++u)
+    if (valueAt(run.texcoord[static_cast<size_t>(u)], run, k, v4))
+      texCoord(ctx, u, v4.s, v4.t, v4.p, v4.q);
+  if (valueAt(run.edgeFlag, run, k, e)) edgeFlag(ctx, e != 0);
+  if (run.index.set && k == run.size()) index(ctx, run.index.last);  // no vertex records it
+}
+
+}  // namespace
+
+bool replayRun(Context& ctx, const CompiledRun& run) {
+  if (ctx.insideBeginEnd) return false;
+  begin(ctx, run.mode);
+  pipeline::VertexBatch& b = ctx.batch;
+  const uint32_t step = flushStep(ctx.primitive);
+  for (uint32_t done = 0, n = run.size(); done < n;) {
+    uint32_t count = n - done;
+    if (step != 0) {
+      // glVertex draws the batch when it reaches the first multiple of `step` from
+      // flushVertices (and 4) on: append up to there.
+      const auto have = static_cast<uint32_t>(b.size());
+      const uint32_t at = std::max({b.flushVertices, 4u, have + 1});
+      count = std::min(count, (at + step - 1) / step * step - have);
+    }
+    appendRun(ctx, run, done, count);
+    done += count;
+    const auto size = static_cast<uint32_t>(b.size());
+    if (step != 0 && size >= b.flushVertices && size >= 4 && size % step == 0) {
+      setCurrentAt(ctx, run, done - 1);  // as the closures leave them at this glVertex
+      flushBatch(ctx);
+    }
+  }
+  setCurrentAt(ctx, run, run.size());
+  end(ctx);
+  return true;
 }
 
 }  // namespace softgl::state

@@ -6,6 +6,8 @@
 
 namespace softgl::state {
 
+struct CompiledRun;
+
 void begin(Context& ctx, GLenum mode);
 void end(Context& ctx);
 void vertex(Context& ctx, float x, float y, float z, float w);  // glVertex*
@@ -19,5 +21,11 @@ void multiTexCoord(Context& ctx, GLenum target, float s, float t, float r, float
 void edgeFlag(Context& ctx, bool flag);
 void index(Context& ctx, float c);  // glIndex*: stored (GL_CURRENT_INDEX); contexts are RGBA
 void rect(Context& ctx, float x1, float y1, float x2, float y2);  // glRect*
+
+// A display list's glBegin ... glEnd compiled into arrays (state/lists/compiled_run.hpp),
+// replayed with what its closures would do: the same batches, drawn at the same vertices, and
+// the same current attributes after. Returns false, having done nothing, where the closures
+// must run instead (between glBegin and glEnd, where the run's glBegin is an error).
+bool replayRun(Context& ctx, const CompiledRun& run);
 
 }  // namespace softgl::state
